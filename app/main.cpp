@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: MIT
+// The chutewear command line: wiring only (parse arguments, call the library, map errors to
+// exit codes: 0 ok, 1 run failure, 2 bad input, 130 interrupted).
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <thread>
+
+#include "app/run_command.hpp"
+#include "core/error.hpp"
+
+int main(int argc, char** argv) {
+  using namespace chutewear::app;
+  CLI::App cli{"chutewear: DEM–FEM simulation of conveyor transfer-chute wear"};
+  cli.require_subcommand(1);
+
+  RunArgs run;
+  CLI::App* run_cmd = cli.add_subcommand("run", "Run a case file and write its results");
+  run_cmd->add_option("case", run.case_path, "case file (YAML)")->required();
+  run_cmd->add_option("--out", run.out_dir, "output folder (default: results/<case name>)");
+  run.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  run_cmd->add_option("--threads", run.threads, "OpenMP threads")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  run_cmd->add_flag("--quiet,-q", run.quiet, "no progress display");
+
+  std::string check_path;
+  CLI::App* check_cmd = cli.add_subcommand("check", "Validate a case file without running it");
+  check_cmd->add_option("case", check_path, "case file (YAML)")->required();
+
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli.exit(e) == 0 ? 0 : 2;
+  }
+  try {
+    if (*run_cmd) return run_command(run);
+    if (*check_cmd) return check_command(check_path);
+  } catch (const chutewear::InputError& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,97 @@
+// SPDX-License-Identifier: MIT
+#include "app/run_command.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+
+#include "core/diagnostics.hpp"
+#include "io/case.hpp"
+#include "run/case_runner.hpp"
+
+namespace chutewear::app {
+namespace {
+
+std::atomic<bool> g_stop_requested{false};  // set by SIGINT/SIGTERM, read by the time loop
+
+extern "C" void request_stop(int) { g_stop_requested.store(true); }
+
+std::string clock_text(double seconds) {
+  const long s = static_cast<long>(seconds + 0.5);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%02ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+  return buf;
+}
+
+// "[#####.....]  52%  t = 0.26/0.5 s  elapsed 00:00:12  ETA 00:00:11"
+void show_progress(const RunProgress& p, bool tty) {
+  const double frac = p.total_steps ? static_cast<double>(p.step) / p.total_steps : 1.0;
+  const double eta = frac > 0.0 ? p.wall_seconds * (1.0 - frac) / frac : 0.0;
+  const int width = 30, filled = static_cast<int>(frac * width);
+  std::string bar(static_cast<std::size_t>(filled), '#');
+  bar.resize(width, '.');
+  std::fprintf(stderr, "%s[%s] %3.0f%%  t = %.4g/%.4g s  elapsed %s  ETA %s%s",
+               tty ? "\r" : "", bar.c_str(), 100.0 * frac, p.time, p.end_time,
+               clock_text(p.wall_seconds).c_str(), clock_text(eta).c_str(), tty ? "" : "\n");
+  if (tty && p.step == p.total_steps) std::fputc('\n', stderr);
+  std::fflush(stderr);
+}
+
+}  // namespace
+
+int run_command(const RunArgs& args) {
+  Case c = read_case(args.case_path);
+  const std::string out_dir = args.out_dir.empty() ? "results/" + c.name : args.out_dir;
+  Diagnostics diag;
+  RunOptions options;
+  options.out_dir = out_dir;
+  options.threads = args.threads;
+  options.stop = &g_stop_requested;
+  const bool tty = isatty(STDERR_FILENO) != 0;
+  if (!args.quiet) {
+    std::fprintf(stderr, "chutewear: %s, %zu particles, %d thread(s) -> %s\n",
+                 args.case_path.c_str(), c.world.particles.size(), args.threads, out_dir.c_str());
+    double next_line = 0.0;  // without a terminal, print a line per 10 %
+    options.on_progress = [tty, next_line](const RunProgress& p) mutable {
+      const double frac = p.total_steps ? static_cast<double>(p.step) / p.total_steps : 1.0;
+      if (tty || frac >= next_line) {
+        show_progress(p, tty);
+        next_line = frac + 0.1;
+      }
+    };
+  }
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  const nlohmann::json summary = run_case(c, options, diag);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  const bool interrupted = summary["status"] == "interrupted";
+  if (!args.quiet) {
+    std::fprintf(stderr, "%s: %llu steps of %.3g s, %.3g s wall, %.3g particle-steps/s; %s/\n",
+                 interrupted ? "interrupted" : "done",
+                 static_cast<unsigned long long>(summary["steps"].get<std::uint64_t>()),
+                 summary["time_step"]["value"].get<double>(),
+                 summary["wall_time"]["value"].get<double>(),
+                 summary["particle_steps_per_second"].get<double>(), out_dir.c_str());
+  }
+  return interrupted ? 130 : 0;
+}
+
+int check_command(const std::string& case_path) {
+  const Case c = read_case(case_path);
+  Diagnostics diag;
+  const TimeStepChoice ts = choose_time_step(c, diag);
+  std::cout << case_path << ": valid. " << c.world.particles.size() << " particles, "
+            << c.world.walls.size() << " walls, " << c.world.materials.size()
+            << " materials; time step " << ts.dt << " s (" << ts.dt / ts.report.rayleigh
+            << " of the Rayleigh time " << ts.report.rayleigh << " s), "
+            << static_cast<long long>(std::ceil(c.end_time / ts.dt)) << " steps to "
+            << c.end_time << " s\n";
+  return 0;
+}
+
+}  // namespace chutewear::app

@@ -1,0 +1,9 @@
+# SPDX-License-Identifier: MIT
+# Each layer lists its own sources (see docs/architecture.md).
+add_subdirectory(core)
+add_subdirectory(dem)
+add_subdirectory(io)
+add_subdirectory(run)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fem/CMakeLists.txt)
+  add_subdirectory(fem)
+endif()

@@ -1,0 +1,167 @@
+// SPDX-License-Identifier: MIT
+// Hertz–Mindlin (no slip) contact with Coulomb sliding and rolling friction, as pure functions
+// of an explicit contact frame and the pair's history (STYLE.md §7.1). Used unchanged for
+// particle–particle and particle–wall contacts; the caller fills the frame.
+#pragma once
+
+#include <cmath>
+#include <variant>
+
+#include "core/vec3.hpp"
+#include "dem/material.hpp"
+
+namespace chutewear {
+
+/// Geometry and kinematics of one contact at the current step. Sign convention (PHYSICS.md):
+/// n points from partner j to particle i, overlap > 0 in contact.
+struct ContactFrame {
+  Vec3 n;                ///< unit normal, from j to i
+  double overlap = 0.0;  ///< δn [m], > 0
+  double r_eff = 0.0;    ///< R* [m]; particle–wall: R of the particle (PHYSICS.md A1)
+  double m_eff = 0.0;    ///< m* [kg]; particle–wall: m of the particle (PHYSICS.md A1)
+  double lever_i = 0.0;  ///< distance from i's centre to the contact point [m]
+  double lever_j = 0.0;  ///< same for j; 0 for a wall
+  Vec3 v_rel;            ///< velocity of i's material point at the contact minus j's [m/s]
+  Vec3 omega_i;          ///< angular velocity of i [rad/s]
+  Vec3 omega_j;          ///< angular velocity of j (wall: its rotation rate) [rad/s]
+  double rolling_inertia = 0.0;  ///< I_r [kg·m²], used by the EPSD model only
+};
+
+/// What a contact remembers between steps. Reset to zero when the contact ends.
+struct ContactHistory {
+  Vec3 shear;    ///< accumulated tangential displacement ξt [m] (Mindlin spring)
+  Vec3 rolling;  ///< EPSD spring torque [N·m]
+};
+
+/// Forces and torques of one contact, and the quantities wall accumulators need.
+struct ContactResult {
+  Vec3 force;             ///< total force on i [N] (−force acts on j)
+  Vec3 torque_i;          ///< torque on i about its centre [N·m]
+  Vec3 torque_j;          ///< torque on j about its centre [N·m]
+  double normal_force = 0.0;   ///< signed total normal force, > 0 repulsive [N]
+  Vec3 tangential_force;  ///< tangential part of `force` [N]
+  Vec3 v_tangential;      ///< tangential relative velocity at the contact [m/s]
+  bool sliding = false;   ///< Coulomb limit reached this step
+};
+
+/// Options shared by all contacts.
+struct ContactOptions {
+  /// Clamp the total normal force at ≥ 0. Off by default: the β/√(5/6) damping reproduces the
+  /// input restitution only if the force may turn tensile before separation (PHYSICS.md A3, C3).
+  bool clamp_tension = false;
+};
+
+/// Rolling models share one call: apply(frame, pair, Fn_elastic, Fn_total, kn_secant, dt,
+/// history, result) adds their torques to the result.
+
+/// No rolling resistance.
+struct NoRolling {
+  static constexpr bool needs_inertia = false;
+  void apply(const ContactFrame&, const PairCoefficients&, double, double, double, double,
+             ContactHistory&, ContactResult&) const {}
+};
+
+/// EDEM "standard" rolling friction, a constant directional torque (Sakaguchi et al. 1993):
+/// τi = −μr Fn Ri ω̂i with Ri the contact lever and ω̂i the body's own angular velocity
+/// direction (PHYSICS.md A5). Fn is the elastic Hertz force (never negative, free of the
+/// damping noise), as LIGGGHTS' CDT does.
+struct ConstantTorqueRolling {
+  static constexpr bool needs_inertia = false;
+  void apply(const ContactFrame& c, const PairCoefficients& p, double fn_elastic, double,
+             double, double, ContactHistory&, ContactResult& r) const {
+    const double magnitude = p.mu_r * fn_elastic;
+    const double wi = norm(c.omega_i);
+    if (wi > 0.0) r.torque_i -= (magnitude * c.lever_i / wi) * c.omega_i;
+    const double wj = norm(c.omega_j);
+    if (c.lever_j > 0.0 && wj > 0.0) r.torque_j -= (magnitude * c.lever_j / wj) * c.omega_j;
+  }
+};
+
+/// Elastic–plastic spring–dashpot rolling resistance, Ai et al. (2011) "Type C" (EPSD), as in
+/// PHYSICS.md A5: kr = 2.25 kn μr² R*², spring torque capped at μr R* |Fn|, viscous term
+/// η·2√(Ir kr) only while the spring is not fully mobilised. Torsion about n is removed.
+struct EpsdRolling {
+  static constexpr bool needs_inertia = true;
+  double damping_ratio = 0.3;  ///< η_r, dimensionless
+  void apply(const ContactFrame& c, const PairCoefficients& p, double, double fn_total,
+             double kn_secant, double dt, ContactHistory& h, ContactResult& r) const {
+    const Vec3 w_rel = c.omega_i - c.omega_j;
+    const Vec3 w_t = w_rel - dot(w_rel, c.n) * c.n;
+    h.rolling -= dot(h.rolling, c.n) * c.n;  // keep the spring in the tangent plane
+    const double kr = 2.25 * kn_secant * p.mu_r * p.mu_r * c.r_eff * c.r_eff;
+    h.rolling += (kr * dt) * w_t;
+    const double m_max = std::abs(fn_total) * c.r_eff * p.mu_r;
+    Vec3 m = h.rolling;
+    const double m_norm = norm(m);
+    if (m_norm > m_max) {
+      m *= m_max / m_norm;
+      h.rolling = m;
+    } else {
+      m += (damping_ratio * 2.0 * std::sqrt(c.rolling_inertia * kr)) * w_t;
+    }
+    r.torque_i -= m;
+    r.torque_j += m;
+  }
+};
+
+/// The closed set of rolling models, chosen once per force loop (STYLE.md §7.2).
+using RollingModel = std::variant<NoRolling, ConstantTorqueRolling, EpsdRolling>;
+
+namespace detail {
+inline constexpr double kSqrtFiveSixths = 0.91287092917527685576;  // √(5/6)
+}
+
+/// Evaluates one Hertz–Mindlin contact and updates its history.
+/// Normal: Fn = 4/3 E* √R* δ^{3/2} − γn vn, γn = −2√(5/6) β √(Sn m*), Sn = 2E*√(R*δ)
+/// (PHYSICS.md A2, A3; EDEM Hertz–Mindlin page). Tangential: Ft = −St ξt − γt vt,
+/// St = 8G*√(R*δ), |Ft| ≤ μs|Fn|; at the limit the spring is reset to −Ft/St and no damping is
+/// added (PHYSICS.md A4). ξt is rotated into the current tangent plane keeping its length
+/// (LAMMPS' choice; plain projection would silently shrink it as the contact rolls).
+template <class Rolling>
+inline ContactResult evaluate_contact(const ContactFrame& c, const PairCoefficients& p,
+                                      const ContactOptions& opt, const Rolling& rolling,
+                                      double dt, ContactHistory& h) {
+  ContactResult r;
+  const double sqrt_rd = std::sqrt(c.r_eff * c.overlap);
+  const double kn_secant = (4.0 / 3.0) * p.e_eff * sqrt_rd;
+  const double fn_elastic = kn_secant * c.overlap;
+  const double sn = 2.0 * p.e_eff * sqrt_rd;
+  const double st = 8.0 * p.g_eff * sqrt_rd;
+  const double vn = dot(c.v_rel, c.n);
+  const double damping_factor = -2.0 * detail::kSqrtFiveSixths * p.beta;  // ≥ 0
+  double fn = fn_elastic - damping_factor * std::sqrt(sn * c.m_eff) * vn;
+  if (opt.clamp_tension && fn < 0.0) fn = 0.0;
+  r.normal_force = fn;
+
+  const Vec3 vt = c.v_rel - vn * c.n;
+  r.v_tangential = vt;
+  const double shear_len2 = norm2(h.shear);
+  if (shear_len2 > 0.0) {
+    Vec3 in_plane = h.shear - dot(h.shear, c.n) * c.n;
+    const double in_plane_len2 = norm2(in_plane);
+    if (in_plane_len2 > 0.0) in_plane *= std::sqrt(shear_len2 / in_plane_len2);
+    h.shear = in_plane;
+  }
+  h.shear += dt * vt;
+  Vec3 ft = -st * h.shear;
+  const double ft_max = p.mu_s * std::abs(fn);
+  const double ft_len2 = norm2(ft);
+  if (ft_len2 > ft_max * ft_max) {
+    ft *= ft_max / std::sqrt(ft_len2);
+    h.shear = ft * (-1.0 / st);
+    r.sliding = true;
+  } else {
+    ft -= (damping_factor * std::sqrt(st * c.m_eff)) * vt;
+  }
+  r.tangential_force = ft;
+  r.force = fn * c.n + ft;
+  // Torques of the tangential force about each centre: the contact point lies at −lever_i·n
+  // from i and at +lever_j·n from j (PHYSICS.md A4 step 4).
+  const Vec3 n_x_ft = cross(c.n, ft);
+  r.torque_i = -c.lever_i * n_x_ft;
+  r.torque_j = -c.lever_j * n_x_ft;
+  rolling.apply(c, p, fn_elastic, fn, kn_secant, dt, h, r);
+  return r;
+}
+
+}  // namespace chutewear

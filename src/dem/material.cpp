@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: MIT
+#include "dem/material.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace chutewear {
+
+double effective_youngs_modulus(const Material& a, const Material& b) {
+  // PHYSICS.md A1: 1/E* = (1−νi²)/Ei + (1−νj²)/Ej.
+  return 1.0 / ((1.0 - a.poisson_ratio * a.poisson_ratio) / a.youngs_modulus +
+                (1.0 - b.poisson_ratio * b.poisson_ratio) / b.youngs_modulus);
+}
+
+double effective_shear_modulus(const Material& a, const Material& b) {
+  // PHYSICS.md A1: 1/G* = (2−νi)/Gi + (2−νj)/Gj.
+  return 1.0 / ((2.0 - a.poisson_ratio) / a.shear_modulus() +
+                (2.0 - b.poisson_ratio) / b.shear_modulus());
+}
+
+double damping_ratio_from_restitution(double restitution) {
+  // PHYSICS.md A3: β = ln e / √(ln²e + π²); β = 0 for e = 1 (no damping).
+  const double ln_e = std::log(restitution);
+  return ln_e / std::sqrt(ln_e * ln_e + std::numbers::pi * std::numbers::pi);
+}
+
+MaterialId MaterialTable::add(Material m) {
+  const std::size_t n_old = materials_.size();
+  materials_.push_back(std::move(m));
+  const std::size_t n = materials_.size();
+  std::vector<std::optional<Interaction>> grown(n * n);
+  for (std::size_t i = 0; i < n_old; ++i)
+    for (std::size_t j = 0; j < n_old; ++j) grown[i * n + j] = interactions_[i * n_old + j];
+  interactions_ = std::move(grown);
+  rebuild_pairs();
+  return MaterialId(n - 1);
+}
+
+void MaterialTable::set_interaction(MaterialId a, MaterialId b, const Interaction& in) {
+  const std::size_t n = materials_.size();
+  interactions_[index(a) * n + index(b)] = in;
+  interactions_[index(b) * n + index(a)] = in;
+  rebuild_pairs();
+}
+
+std::optional<MaterialId> MaterialTable::find(const std::string& name) const {
+  for (std::size_t i = 0; i < materials_.size(); ++i)
+    if (materials_[i].name == name) return MaterialId(i);
+  return std::nullopt;
+}
+
+bool MaterialTable::has_interaction(MaterialId a, MaterialId b) const {
+  return interactions_[index(a) * materials_.size() + index(b)].has_value();
+}
+
+const Interaction& MaterialTable::interaction(MaterialId a, MaterialId b) const {
+  const auto& in = interactions_[index(a) * materials_.size() + index(b)];
+  if (!in) throw std::logic_error("MaterialTable: no interaction for the pair " +
+                                  materials_[index(a)].name + " / " + materials_[index(b)].name);
+  return *in;
+}
+
+void MaterialTable::rebuild_pairs() {
+  const std::size_t n = materials_.size();
+  pairs_.assign(n * n, PairCoefficients{});
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < n; ++j) {
+      PairCoefficients& p = pairs_[i * n + j];
+      p.e_eff = effective_youngs_modulus(materials_[i], materials_[j]);
+      p.g_eff = effective_shear_modulus(materials_[i], materials_[j]);
+      if (const auto& in = interactions_[i * n + j]) {
+        p.beta = damping_ratio_from_restitution(in->restitution);
+        p.mu_s = in->sliding_friction;
+        p.mu_r = in->rolling_friction;
+      }
+    }
+  }
+}
+
+}  // namespace chutewear

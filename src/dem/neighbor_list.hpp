@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: MIT
+// Verlet neighbour list of sphere pairs built on a uniform cell grid, with a skin (STYLE.md §7.7).
+#pragma once
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "core/vec3.hpp"
+
+namespace chutewear {
+
+/// Half list of candidate pairs (i < j) whose surfaces are closer than the skin, in CSR form:
+/// the partners of i are partner[row_start[i] .. row_start[i+1]), sorted ascending. The
+/// transpose (pairs in which j is the partner) is kept too, so per-particle sums can run in a
+/// fixed order whatever the thread count.
+struct NeighborList {
+  std::vector<std::uint32_t> row_start;  ///< size n + 1
+  std::vector<std::uint32_t> partner;    ///< j of each pair, j > i
+  std::vector<std::uint32_t> in_start;   ///< size n + 1, rows of the transpose
+  std::vector<std::uint32_t> in_pair;    ///< pair indices k with partner[k] == j, i ascending
+  std::vector<Vec3> x_at_build;          ///< positions when the list was built
+  double skin = 0.0;                     ///< m
+
+  std::size_t pair_count() const { return partner.size(); }
+  std::size_t particle_count() const { return x_at_build.size(); }
+};
+
+/// Builds the list of all pairs with |xi − xj| < ri + rj + skin on a cell grid of cell size
+/// 2·r_max + skin. Deterministic: the result does not depend on the number of threads.
+void build_neighbor_list(const std::vector<Vec3>& x, const std::vector<double>& radius,
+                         double skin, NeighborList& out);
+
+/// True when some particle has moved more than skin/2 since the list was built, so a pair may
+/// have come into contact unseen (the classic Verlet criterion).
+bool neighbor_list_outdated(const std::vector<Vec3>& x, const NeighborList& list);
+
+/// Reference O(N²) search with the same criterion, pairs (i < j) in lexicographic order.
+std::vector<std::pair<std::uint32_t, std::uint32_t>> brute_force_pairs(
+    const std::vector<Vec3>& x, const std::vector<double>& radius, double skin);
+
+}  // namespace chutewear

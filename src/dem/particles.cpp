@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: MIT
+#include "dem/particles.hpp"
+
+#include <numbers>
+
+namespace chutewear {
+
+void Particles::add(const ParticleSpec& spec, double density) {
+  const double r = spec.radius;
+  const double m = density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  id.push_back(ParticleId(id.size() + 1));
+  x.push_back(spec.position);
+  v.push_back(spec.velocity);
+  omega.push_back(spec.angular_velocity);
+  force.push_back({});
+  torque.push_back({});
+  radius.push_back(r);
+  mass.push_back(m);
+  inv_mass.push_back(1.0 / m);
+  inv_inertia.push_back(1.0 / (0.4 * m * r * r));
+  material.push_back(spec.material);
+}
+
+void Particles::reserve(std::size_t n) {
+  id.reserve(n);
+  x.reserve(n);
+  v.reserve(n);
+  omega.reserve(n);
+  force.reserve(n);
+  torque.reserve(n);
+  radius.reserve(n);
+  mass.reserve(n);
+  inv_mass.reserve(n);
+  inv_inertia.reserve(n);
+  material.reserve(n);
+}
+
+}  // namespace chutewear

@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: MIT
+// The DEM time loop: velocity Verlet, neighbour list with skin, contact forces.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "dem/contact_law.hpp"
+#include "dem/neighbor_list.hpp"
+#include "dem/world.hpp"
+
+namespace chutewear {
+
+/// Numerical settings of a run.
+struct SolverSettings {
+  double dt = 0.0;      ///< time step [s]
+  double skin = 0.0;    ///< neighbour-list skin [m]
+};
+
+/// Counters of the last force evaluation.
+struct ContactCounts {
+  std::uint64_t particle_particle = 0;
+  std::uint64_t particle_wall = 0;
+};
+
+/// Steps a World with velocity Verlet (half kick, drift, forces, half kick) for translation
+/// and rotation. Forces are summed per particle in a fixed order, so results are bitwise the
+/// same for any thread count.
+class Solver {
+ public:
+  /// Takes the world by reference (it must outlive the solver) and evaluates the initial forces.
+  Solver(World& world, SolverSettings settings);
+
+  /// Advances one time step.
+  void step();
+
+  double time() const { return time_; }
+  std::uint64_t step_count() const { return steps_; }
+  const SolverSettings& settings() const { return settings_; }
+  const ContactCounts& contact_counts() const { return counts_; }
+  std::uint64_t neighbor_rebuilds() const { return rebuilds_; }
+
+ private:
+  /// Forces and torques of one pair entry of the neighbour list (zero when not touching).
+  struct PairForce {
+    Vec3 force;  // on i
+    Vec3 torque_i;
+    Vec3 torque_j;
+  };
+
+  void rebuild_neighbors();
+  void compute_forces();
+  template <class Rolling>
+  void pair_forces(const Rolling& rolling);
+  template <class Rolling>
+  void sum_forces(const Rolling& rolling);
+
+  World& world_;
+  SolverSettings settings_;
+  double time_ = 0.0;
+  std::uint64_t steps_ = 0;
+  std::uint64_t rebuilds_ = 0;
+  ContactCounts counts_;
+  NeighborList list_;
+  std::vector<ContactHistory> pair_history_;  // per neighbour-list entry
+  std::vector<PairForce> pair_force_;         // per neighbour-list entry
+  std::vector<ContactHistory> wall_history_;  // wall-major: [w * n + i]
+};
+
+}  // namespace chutewear

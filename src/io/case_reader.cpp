@@ -1,0 +1,419 @@
+// SPDX-License-Identifier: MIT
+// The case format is documented in docs/case-format.md; keep the two in step.
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "dem/fill.hpp"
+#include "io/case.hpp"
+#include "io/yaml_reader.hpp"
+
+namespace chutewear {
+namespace {
+
+using nlohmann::json;
+
+json with_unit(double value, const char* unit) { return json{{"value", value}, {"unit", unit}}; }
+json vec_json(const Vec3& v) { return json::array({v.x, v.y, v.z}); }
+
+double positive(const YamlNode& n) {
+  const double v = n.number();
+  n.check(v > 0.0, "must be > 0");
+  return v;
+}
+
+double non_negative(const YamlNode& n) {
+  const double v = n.number();
+  n.check(v >= 0.0, "must be ≥ 0");
+  return v;
+}
+
+MaterialId material_ref(const YamlNode& n, const MaterialTable& mt) {
+  const std::string name = n.text();
+  const auto id = mt.find(name);
+  if (!id) {
+    std::string names;
+    for (std::size_t i = 0; i < mt.size(); ++i)
+      names += (i ? ", " : "") + mt[MaterialId(i)].name;
+    n.check(false, "no material of that name (defined: " + names + ")");
+  }
+  return *id;
+}
+
+void read_materials(const YamlNode& root, Case& c) {
+  const YamlNode list = root["materials"];
+  const auto items = list.elements();
+  if (items.empty()) list.fail("at least one material is required");
+  for (const YamlNode& m : items) {
+    m.allow_only({"name", "density", "youngs_modulus", "shear_modulus", "poisson_ratio"});
+    Material mat;
+    mat.name = m["name"].text();
+    if (c.world.materials.find(mat.name)) m["name"].check(false, "material name used twice");
+    mat.density = positive(m["density"]);
+    const YamlNode nu = m["poisson_ratio"];
+    mat.poisson_ratio = nu.number();
+    nu.check(mat.poisson_ratio > -1.0 && mat.poisson_ratio < 0.5, "must be in (-1, 0.5)");
+    const auto e = m.find("youngs_modulus");
+    const auto g = m.find("shear_modulus");
+    if (e.has_value() == g.has_value())
+      m.fail("give exactly one of youngs_modulus and shear_modulus");
+    // E = 2 G (1 + ν) links the two moduli of an isotropic solid.
+    mat.youngs_modulus = e ? positive(*e) : 2.0 * positive(*g) * (1.0 + mat.poisson_ratio);
+    c.echo["materials"].push_back({{"name", mat.name},
+                                   {"density", with_unit(mat.density, "kg/m^3")},
+                                   {"youngs_modulus", with_unit(mat.youngs_modulus, "Pa")},
+                                   {"shear_modulus", with_unit(mat.shear_modulus(), "Pa")},
+                                   {"poisson_ratio", mat.poisson_ratio}});
+    c.world.materials.add(std::move(mat));
+  }
+}
+
+void read_interactions(const YamlNode& root, Case& c) {
+  MaterialTable& mt = c.world.materials;
+  for (const YamlNode& in : root["interactions"].elements()) {
+    in.allow_only({"materials", "restitution", "sliding_friction", "rolling_friction"});
+    const YamlNode pair = in["materials"];
+    pair.check(pair.is_sequence() && pair.elements().size() == 2,
+               "expected a list of two material names");
+    const MaterialId a = material_ref(pair.elements()[0], mt);
+    const MaterialId b = material_ref(pair.elements()[1], mt);
+    if (mt.has_interaction(a, b)) pair.check(false, "this pair is given twice");
+    Interaction x;
+    const YamlNode e = in["restitution"];
+    x.restitution = e.number();
+    e.check(x.restitution > 0.0 && x.restitution <= 1.0, "must be in (0, 1]");
+    x.sliding_friction = non_negative(in["sliding_friction"]);
+    x.rolling_friction = in.has("rolling_friction") ? non_negative(in["rolling_friction"]) : 0.0;
+    mt.set_interaction(a, b, x);
+    c.echo["interactions"].push_back({{"materials", {mt[a].name, mt[b].name}},
+                                      {"restitution", x.restitution},
+                                      {"sliding_friction", x.sliding_friction},
+                                      {"rolling_friction", x.rolling_friction}});
+  }
+}
+
+void read_contact(const YamlNode& root, Case& c) {
+  std::string model = "constant_torque";
+  double epsd_damping = 0.3;
+  if (const auto ct = root.find("contact")) {
+    ct->allow_only({"rolling_model", "epsd_damping", "clamp_normal_force"});
+    if (const auto m = ct->find("rolling_model")) {
+      model = m->text();
+      m->check(model == "none" || model == "constant_torque" || model == "epsd",
+               "must be one of none, constant_torque, epsd");
+    }
+    if (const auto d = ct->find("epsd_damping")) epsd_damping = non_negative(*d);
+    if (const auto f = ct->find("clamp_normal_force"))
+      c.world.contact.clamp_tension = f->boolean();
+  }
+  if (model == "none") c.world.rolling = NoRolling{};
+  if (model == "constant_torque") c.world.rolling = ConstantTorqueRolling{};
+  if (model == "epsd") c.world.rolling = EpsdRolling{epsd_damping};
+  c.echo["contact"] = {{"normal", "hertz"},
+                       {"tangential", "mindlin"},
+                       {"rolling_model", model},
+                       {"epsd_damping", epsd_damping},
+                       {"clamp_normal_force", c.world.contact.clamp_tension}};
+}
+
+Box read_box(const YamlNode& n) {
+  Box b{n["min"].vec3(), n["max"].vec3()};
+  for (int d = 0; d < 3; ++d)
+    if (!(b.max[d] > b.min[d])) n["max"].check(false, "must exceed min in every coordinate");
+  return b;
+}
+
+void add_spec(Case& c, const ParticleSpec& s) {
+  c.world.particles.add(s, c.world.materials[s.material].density);
+}
+
+void read_particles(const YamlNode& root, Case& c) {
+  const auto list = root.find("particles");
+  if (!list) return;
+  for (const YamlNode& p : list->elements()) {
+    p.allow_only({"position", "velocity", "angular_velocity", "radius", "material"});
+    ParticleSpec s;
+    s.position = p["position"].vec3();
+    if (const auto v = p.find("velocity")) s.velocity = v->vec3();
+    if (const auto w = p.find("angular_velocity")) s.angular_velocity = w->vec3();
+    s.radius = positive(p["radius"]);
+    s.material = material_ref(p["material"], c.world.materials);
+    add_spec(c, s);
+  }
+}
+
+std::vector<ParticleSpec> read_csv_fill(const YamlNode& f, const std::string& case_file,
+                                        MaterialId material) {
+  const YamlNode file_node = f["file"];
+  const std::filesystem::path rel = file_node.text();
+  const std::filesystem::path path =
+      rel.is_absolute() ? rel : std::filesystem::path(case_file).parent_path() / rel;
+  std::ifstream in(path);
+  if (!in) file_node.check(false, "cannot open the CSV file " + path.string());
+  std::string line;
+  std::getline(in, line);
+  std::map<std::string, std::size_t> column;
+  {
+    std::stringstream header(line);
+    std::string name;
+    for (std::size_t k = 0; std::getline(header, name, ','); ++k) column[name] = k;
+  }
+  for (const char* need : {"x", "y", "z", "radius"})
+    if (!column.count(need))
+      file_node.fail(path.string() + ":1: the header lacks the column '" + need + "'");
+  std::vector<ParticleSpec> out;
+  for (int line_no = 2; std::getline(in, line); ++line_no) {
+    if (line.empty()) continue;
+    std::vector<double> cells;
+    std::stringstream row(line);
+    std::string cell;
+    while (std::getline(row, cell, ',')) {
+      char* end = nullptr;
+      const double v = std::strtod(cell.c_str(), &end);
+      if (end == cell.c_str() || !std::isfinite(v))
+        file_node.fail(path.string() + ":" + std::to_string(line_no) + ": '" + cell +
+                       "' is not a number");
+      cells.push_back(v);
+    }
+    if (cells.size() < column.size())
+      file_node.fail(path.string() + ":" + std::to_string(line_no) + ": expected " +
+                     std::to_string(column.size()) + " columns");
+    ParticleSpec s;
+    s.position = {cells[column["x"]], cells[column["y"]], cells[column["z"]]};
+    s.radius = cells[column["radius"]];
+    if (!(s.radius > 0.0))
+      file_node.fail(path.string() + ":" + std::to_string(line_no) + ": radius must be > 0");
+    s.material = material;
+    out.push_back(s);
+  }
+  return out;
+}
+
+void read_fills(const YamlNode& root, Case& c) {
+  const auto list = root.find("fills");
+  if (!list) return;
+  for (const YamlNode& f : list->elements()) {
+    const std::string kind = f["kind"].text();
+    const MaterialId material = material_ref(f["material"], c.world.materials);
+    std::vector<ParticleSpec> specs;
+    if (kind == "lattice") {
+      f.allow_only({"kind", "material", "min", "max", "radius", "spacing", "jitter", "count",
+                    "seed", "velocity"});
+      LatticeFill l;
+      l.box = read_box(f);
+      l.radius = positive(f["radius"]);
+      l.spacing = f.has("spacing") ? positive(f["spacing"]) : 2.0 * l.radius;
+      if (l.spacing < 2.0 * l.radius) f["spacing"].check(false, "must be ≥ 2 × radius");
+      if (const auto j = f.find("jitter")) {
+        l.jitter = non_negative(*j);
+        j->check(l.jitter <= 0.5 * (l.spacing - 2.0 * l.radius),
+                 "must be ≤ (spacing − 2 radius)/2 so that no spheres overlap");
+      }
+      if (const auto n = f.find("count")) l.count = n->count();
+      if (const auto s = f.find("seed")) l.seed = s->count();
+      if (const auto v = f.find("velocity")) l.velocity = v->vec3();
+      l.material = material;
+      try {
+        specs = generate(l);
+      } catch (const InputError& e) {
+        f.fail(e.what());
+      }
+    } else if (kind == "random") {
+      f.allow_only({"kind", "material", "min", "max", "radius", "radius_min", "radius_max",
+                    "count", "seed", "velocity"});
+      RandomFill r;
+      r.box = read_box(f);
+      if (f.has("radius")) {
+        r.radius_min = r.radius_max = positive(f["radius"]);
+      } else {
+        r.radius_min = positive(f["radius_min"]);
+        r.radius_max = positive(f["radius_max"]);
+        if (r.radius_max < r.radius_min) f["radius_max"].check(false, "must be ≥ radius_min");
+      }
+      r.count = f["count"].count();
+      if (const auto s = f.find("seed")) r.seed = s->count();
+      if (const auto v = f.find("velocity")) r.velocity = v->vec3();
+      r.material = material;
+      try {
+        specs = generate(r);
+      } catch (const InputError& e) {
+        f.fail(e.what());
+      }
+    } else if (kind == "csv") {
+      f.allow_only({"kind", "material", "file"});
+      specs = read_csv_fill(f, c.file, material);
+    } else {
+      f["kind"].check(false, "must be one of lattice, random, csv");
+    }
+    for (const ParticleSpec& s : specs) add_spec(c, s);
+    c.echo["fills"].push_back({{"kind", kind}, {"particles", specs.size()}});
+  }
+}
+
+void read_walls(const YamlNode& root, Case& c) {
+  const auto list = root.find("walls");
+  if (!list) return;
+  for (const YamlNode& w : list->elements()) {
+    const std::string kind = w["kind"].text();
+    const MaterialId material = material_ref(w["material"], c.world.materials);
+    const std::string name =
+        w.has("name") ? w["name"].text() : kind + std::to_string(c.world.walls.size());
+    if (kind == "plane") {
+      w.allow_only({"kind", "name", "material", "point", "normal"});
+      const YamlNode nn = w["normal"];
+      const Vec3 n = nn.vec3();
+      nn.check(norm(n) > 0.0, "must not be the zero vector");
+      c.world.walls.push_back({name, w["point"].vec3(), n / norm(n), material});
+    } else if (kind == "box") {
+      w.allow_only({"kind", "name", "material", "min", "max", "open"});
+      const Box b = read_box(w);
+      std::vector<std::string> open;
+      if (const auto o = w.find("open"))
+        for (const YamlNode& side : o->elements()) {
+          const std::string s = side.text();
+          side.check(s == "x_min" || s == "x_max" || s == "y_min" || s == "y_max" ||
+                         s == "z_min" || s == "z_max",
+                     "must be one of x_min, x_max, y_min, y_max, z_min, z_max");
+          open.push_back(s);
+        }
+      const char* axis_names = "xyz";
+      for (int d = 0; d < 3; ++d) {
+        for (int side = 0; side < 2; ++side) {
+          const std::string tag = std::string(1, axis_names[d]) + (side ? "_max" : "_min");
+          if (std::find(open.begin(), open.end(), tag) != open.end()) continue;
+          Vec3 n, p = side ? b.max : b.min;
+          n[d] = side ? -1.0 : 1.0;  // normals point into the box
+          c.world.walls.push_back({name + "." + tag, p, n, material});
+        }
+      }
+    } else {
+      w["kind"].check(false, "must be one of plane, box (triangle meshes: see issue tracker)");
+    }
+  }
+  for (const PlaneWall& p : c.world.walls)
+    c.echo["walls"].push_back({{"name", p.name},
+                               {"point", vec_json(p.point)},
+                               {"normal", vec_json(p.normal)},
+                               {"material", c.world.materials[p.material].name}});
+}
+
+void check_interactions_present(const YamlNode& root, const Case& c) {
+  const MaterialTable& mt = c.world.materials;
+  std::vector<bool> used(mt.size(), false);
+  for (MaterialId m : c.world.particles.material) used[index(m)] = true;
+  for (std::size_t a = 0; a < mt.size(); ++a) {
+    if (!used[a]) continue;
+    for (std::size_t b = a; b < mt.size(); ++b)
+      if (used[b] && !mt.has_interaction(MaterialId(a), MaterialId(b)))
+        root["interactions"].fail("no interaction given for the particle pair " +
+                                  mt[MaterialId(a)].name + " / " + mt[MaterialId(b)].name);
+    for (const PlaneWall& w : c.world.walls)
+      if (!mt.has_interaction(MaterialId(a), w.material))
+        root["interactions"].fail("no interaction given for particles of " +
+                                  mt[MaterialId(a)].name + " on wall '" + w.name + "' (" +
+                                  mt[w.material].name + ")");
+  }
+}
+
+void check_initial_positions(const YamlNode& root, const Case& c) {
+  const Particles& p = c.world.particles;
+  for (const PlaneWall& w : c.world.walls)
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (dot(p.x[i] - w.point, w.normal) < 0.0) {
+        std::ostringstream msg;
+        msg << "particle " << value(p.id[i]) << " at (" << p.x[i].x << ", " << p.x[i].y << ", "
+            << p.x[i].z << ") starts behind wall '" << w.name << "'";
+        root["walls"].fail(msg.str());
+      }
+}
+
+void read_run(const YamlNode& root, Case& c) {
+  const YamlNode ts = root["time_step"];
+  ts.allow_only({"value", "rayleigh_fraction", "impact_velocity", "skin"});
+  if (ts.has("value") == ts.has("rayleigh_fraction"))
+    ts.fail("give exactly one of value (seconds) and rayleigh_fraction");
+  if (const auto v = ts.find("value")) c.time_step.value = positive(*v);
+  if (const auto f = ts.find("rayleigh_fraction")) {
+    c.time_step.rayleigh_fraction = f->number();
+    f->check(*c.time_step.rayleigh_fraction > 0.0 && *c.time_step.rayleigh_fraction <= 1.0,
+             "must be in (0, 1]");
+  }
+  if (const auto v = ts.find("impact_velocity")) c.time_step.impact_velocity = positive(*v);
+  double r_min = 0.0;
+  if (c.world.particles.size() > 0)
+    r_min = *std::min_element(c.world.particles.radius.begin(), c.world.particles.radius.end());
+  // Default skin half the smallest radius: rebuilds every few steps at most in fast flow, and
+  // few candidates per sphere in dense packing.
+  c.skin = ts.has("skin") ? positive(ts["skin"]) : 0.5 * r_min;
+  c.end_time = positive(root["end_time"]);
+  c.echo["end_time"] = with_unit(c.end_time, "s");
+  c.echo["skin"] = with_unit(c.skin, "m");
+}
+
+void read_outputs(const YamlNode& root, Case& c) {
+  OutputSettings& o = c.outputs;
+  o.frame_interval = c.end_time / 50.0;
+  if (const auto out = root.find("outputs")) {
+    out->allow_only({"every", "timeseries_every", "vtk", "trace"});
+    if (const auto e = out->find("every")) o.frame_interval = positive(*e);
+    if (const auto v = out->find("vtk")) o.write_vtk = v->boolean();
+    if (const auto ts = out->find("timeseries_every")) o.timeseries_interval = positive(*ts);
+    if (const auto tr = out->find("trace")) {
+      tr->allow_only({"ids", "every_steps"});
+      for (const YamlNode& id : (*tr)["ids"].elements()) {
+        const std::uint64_t v = id.count();
+        id.check(v >= 1 && v <= c.world.particles.size(),
+                 "no particle with this id (ids run from 1 to " +
+                     std::to_string(c.world.particles.size()) + ")");
+        o.trace_ids.push_back(ParticleId(v));
+      }
+      if (const auto e = tr->find("every_steps")) {
+        o.trace_every_steps = e->count();
+        e->check(o.trace_every_steps >= 1, "must be ≥ 1");
+      }
+    }
+  }
+  if (o.timeseries_interval == 0.0) o.timeseries_interval = o.frame_interval;
+  c.echo["outputs"] = {{"every", with_unit(o.frame_interval, "s")},
+                       {"timeseries_every", with_unit(o.timeseries_interval, "s")},
+                       {"vtk", o.write_vtk},
+                       {"trace_ids", o.trace_ids.size()}};
+}
+
+Case parse(const YamlNode& root, const std::string& file) {
+  root.allow_only({"name", "materials", "interactions", "contact", "gravity", "time_step",
+                   "end_time", "particles", "fills", "walls", "outputs"});
+  Case c;
+  c.file = file;
+  c.name = root.has("name") ? root["name"].text()
+                            : std::filesystem::path(file).stem().string();
+  c.echo["name"] = c.name;
+  read_materials(root, c);
+  if (root.has("interactions")) read_interactions(root, c);
+  read_contact(root, c);
+  if (const auto g = root.find("gravity")) c.world.gravity = g->vec3();
+  c.echo["gravity"] = {{"value", vec_json(c.world.gravity)}, {"unit", "m/s^2"}};
+  read_particles(root, c);
+  read_fills(root, c);
+  if (c.world.particles.size() == 0) root.fail("the case has no particles (particles or fills)");
+  read_walls(root, c);
+  check_interactions_present(root, c);
+  check_initial_positions(root, c);
+  read_run(root, c);
+  read_outputs(root, c);
+  c.echo["particles"] = c.world.particles.size();
+  return c;
+}
+
+}  // namespace
+
+Case read_case(const std::string& path) { return parse(YamlNode::load_file(path), path); }
+
+Case read_case_text(const std::string& text, const std::string& file) {
+  return parse(YamlNode::load_string(text, file), file);
+}
+
+}  // namespace chutewear

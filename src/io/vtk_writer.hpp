@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: MIT
+// VTK XML writers (ParaView): particle PolyData frames and the .pvd time series that lists them.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "dem/particles.hpp"
+
+namespace chutewear {
+
+/// Writes the particles as a VTK XML PolyData file (.vtp, raw appended binary, one vertex per
+/// sphere) with point data id, radius, material, velocity, angular_velocity, force.
+/// Written to a temporary name and renamed, so a reader never sees half a file.
+void write_particles_vtp(const std::string& path, const Particles& particles);
+
+/// A ParaView collection (.pvd): one entry per frame, (time [s], file name relative to the .pvd).
+class PvdSeries {
+ public:
+  explicit PvdSeries(std::string path) : path_(std::move(path)) {}
+  /// Adds a frame and rewrites the .pvd atomically, so it is valid after every frame.
+  void add(double time, const std::string& file);
+
+ private:
+  std::string path_;
+  std::vector<std::pair<double, std::string>> frames_;
+};
+
+/// Writes `text` to `path` through a temporary file and a rename (atomic on POSIX).
+void write_file_atomically(const std::string& path, const std::string& text);
+
+}  // namespace chutewear

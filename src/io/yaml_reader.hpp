@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: MIT
+// Strict, path-aware reading of YAML: every error names file, line, key path and value.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <initializer_list>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/vec3.hpp"
+
+namespace chutewear {
+
+/// A YAML node together with the file it came from and its key path ("walls[2].normal").
+/// Reading a value checks its type; range checks go through `check`. All failures throw
+/// InputError as "FILE:LINE: PATH: what is wrong, got VALUE".
+class YamlNode {
+ public:
+  /// Parses a file. Throws InputError if it is missing or not valid YAML.
+  static YamlNode load_file(const std::string& path);
+  /// Parses text (tests); `file` is the name used in messages.
+  static YamlNode load_string(const std::string& text, const std::string& file);
+
+  const std::string& path() const { return path_; }
+  const std::string& file() const { return *file_; }
+  int line() const { return node_.Mark().line + 1; }
+  bool is_map() const { return node_.IsMap(); }
+  bool is_sequence() const { return node_.IsSequence(); }
+  bool has(const std::string& key) const;
+
+  /// The child under `key`; error if absent.
+  YamlNode operator[](const std::string& key) const;
+  /// The child under `key`, if present.
+  std::optional<YamlNode> find(const std::string& key) const;
+  /// Elements of a sequence; error if this is not a sequence.
+  std::vector<YamlNode> elements() const;
+  /// Error if this map has a key outside `allowed` (the message lists the allowed keys).
+  void allow_only(std::initializer_list<const char*> allowed) const;
+
+  double number() const;          ///< finite real number
+  std::uint64_t count() const;    ///< non-negative integer
+  bool boolean() const;
+  std::string text() const;       ///< a scalar as written
+  Vec3 vec3() const;              ///< sequence of 3 finite numbers
+  /// Throws "FILE:LINE: PATH: <message>, got <value>" unless `ok`.
+  void check(bool ok, const std::string& message) const;
+  /// Throws "FILE:LINE: PATH: <message>" (no value echoed).
+  [[noreturn]] void fail(const std::string& message) const;
+
+  /// Convenience: number under `key`, or `fallback` when absent.
+  double number_or(const std::string& key, double fallback) const;
+
+ private:
+  YamlNode(YAML::Node node, std::string path, std::shared_ptr<const std::string> file)
+      : node_(std::move(node)), path_(std::move(path)), file_(std::move(file)) {}
+  std::string value_text() const;
+
+  YAML::Node node_;
+  std::string path_;
+  std::shared_ptr<const std::string> file_;
+};
+
+}  // namespace chutewear

@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: MIT
+#include "run/case_runner.hpp"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "dem/solver.hpp"
+#include "io/run_outputs.hpp"
+
+namespace chutewear {
+
+TimeStepChoice choose_time_step(const Case& c, Diagnostics& diag) {
+  TimeStepChoice choice;
+  const double v = c.time_step.impact_velocity.value_or(default_impact_velocity(c.world));
+  choice.report = estimate_time_steps(c.world, v);
+  choice.dt = c.time_step.value ? *c.time_step.value
+                                : *c.time_step.rayleigh_fraction * choice.report.rayleigh;
+  const double steps_per_contact = choice.report.contact_time / choice.dt;
+  if (steps_per_contact < 10.0) {
+    std::ostringstream msg;
+    msg << c.file << ": time step " << choice.dt << " s resolves the shortest Hertz contact ("
+        << choice.report.shortest_pair << ", " << choice.report.contact_time << " s at "
+        << v << " m/s) with only " << steps_per_contact
+        << " steps; 10 or more are needed for accurate forces (Rayleigh time "
+        << choice.report.rayleigh << " s)";
+    diag.warn(msg.str());
+  }
+  return choice;
+}
+
+namespace {
+
+std::uint64_t steps_for(double interval, double dt) {
+  return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(interval / dt)));
+}
+
+}  // namespace
+
+nlohmann::json run_case(Case& c, const RunOptions& options, Diagnostics& diag) {
+  omp_set_num_threads(options.threads);
+  const TimeStepChoice ts = choose_time_step(c, diag);
+  const double dt = ts.dt;
+  const std::uint64_t total_steps =
+      static_cast<std::uint64_t>(std::ceil(c.end_time / dt - 1e-9));
+  const std::uint64_t frame_every = steps_for(c.outputs.frame_interval, dt);
+  const std::uint64_t series_every = steps_for(c.outputs.timeseries_interval, dt);
+  const std::uint64_t trace_every = c.outputs.trace_every_steps;
+
+  RunOutputs out(options.out_dir, c);
+  Solver solver(c.world, SolverSettings{dt, c.skin});
+  out.write_frame(solver, c.world);
+  out.write_timeseries_row(solver, c.world);
+  out.write_trace(solver, c.world);
+
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  auto last_report = start;
+  bool interrupted = false;
+  auto progress = [&](Clock::time_point now) {
+    if (!options.on_progress) return;
+    options.on_progress({solver.step_count(), total_steps, solver.time(), c.end_time,
+                         std::chrono::duration<double>(now - start).count()});
+  };
+  while (solver.step_count() < total_steps) {
+    if (options.stop && options.stop->load()) {
+      interrupted = true;
+      break;
+    }
+    solver.step();
+    const std::uint64_t s = solver.step_count();
+    if (s % trace_every == 0) out.write_trace(solver, c.world);
+    if (s % series_every == 0) out.write_timeseries_row(solver, c.world);
+    if (s % frame_every == 0) {
+      out.write_frame(solver, c.world);
+      out.flush();
+    }
+    if ((s & 63) == 0) {
+      const auto now = Clock::now();
+      if (now - last_report > std::chrono::milliseconds(500)) {
+        progress(now);
+        last_report = now;
+      }
+    }
+  }
+  const auto end = Clock::now();
+  const double wall = std::chrono::duration<double>(end - start).count();
+  const std::uint64_t s = solver.step_count();
+  if (s % frame_every != 0) out.write_frame(solver, c.world);
+  if (s % series_every != 0) out.write_timeseries_row(solver, c.world);
+  out.flush();
+  progress(end);
+
+  const double particle_steps = static_cast<double>(c.world.particles.size()) * s;
+  nlohmann::json summary = {
+      {"status", interrupted ? "interrupted" : "completed"},
+      {"case_file", c.file},
+      {"inputs", c.echo},
+      {"time_step", {{"value", dt}, {"unit", "s"}}},
+      {"rayleigh_time", {{"value", ts.report.rayleigh}, {"unit", "s"}}},
+      {"rayleigh_fraction", dt / ts.report.rayleigh},
+      {"hertz_contact_time",
+       {{"value", ts.report.contact_time},
+        {"unit", "s"},
+        {"impact_velocity_m_s", ts.report.impact_velocity},
+        {"pair", ts.report.shortest_pair}}},
+      {"steps_per_contact", ts.report.contact_time / dt},
+      {"steps", s},
+      {"simulated_time", {{"value", solver.time()}, {"unit", "s"}}},
+      {"threads", options.threads},
+      {"wall_time", {{"value", wall}, {"unit", "s"}}},
+      {"particle_steps_per_second", wall > 0.0 ? particle_steps / wall : 0.0},
+      {"neighbor_rebuilds", solver.neighbor_rebuilds()},
+      {"warnings", diag.warnings()},
+  };
+  out.write_summary(summary);
+  return summary;
+}
+
+}  // namespace chutewear

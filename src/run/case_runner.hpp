@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: MIT
+// Runs a validated case: picks the time step, steps the solver, writes the outputs.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "core/diagnostics.hpp"
+#include "dem/time_step.hpp"
+#include "io/case.hpp"
+
+namespace chutewear {
+
+/// Where a run stands, for a progress display.
+struct RunProgress {
+  std::uint64_t step = 0, total_steps = 0;
+  double time = 0.0, end_time = 0.0;  ///< simulated s
+  double wall_seconds = 0.0;          ///< since the loop started
+};
+
+/// How to run (not part of the physics).
+struct RunOptions {
+  std::string out_dir;
+  int threads = 1;
+  /// Called about twice a second of wall time and at the end (may be empty).
+  std::function<void(const RunProgress&)> on_progress;
+  /// When it turns true the run stops after the current step and closes its files cleanly.
+  const std::atomic<bool>* stop = nullptr;
+};
+
+/// The chosen time step with the figures it was chosen from.
+struct TimeStepChoice {
+  double dt = 0.0;
+  TimeStepReport report;
+};
+
+/// Resolves the case's time step (value or fraction of the Rayleigh time) and warns, naming
+/// the numbers, when it leaves fewer than 10 steps per Hertz contact (PHYSICS.md A6).
+TimeStepChoice choose_time_step(const Case& c, Diagnostics& diag);
+
+/// Runs the case to its end time (or until stopped) and returns the summary it wrote.
+nlohmann::json run_case(Case& c, const RunOptions& options, Diagnostics& diag);
+
+}  // namespace chutewear

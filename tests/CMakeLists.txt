@@ -1,0 +1,18 @@
+# SPDX-License-Identifier: MIT
+# Three tiers (docs/testing.md): unit = pure kernels, verification = tiny simulations against
+# theory, io = the CLI end to end (bad input, outputs read back with VTK's own reader).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+function(chutewear_add_test_exe name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE chutewear GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+endfunction()
+
+add_subdirectory(unit)
+add_subdirectory(verification)
+add_subdirectory(io)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fem/CMakeLists.txt)
+  add_subdirectory(fem)
+endif()
