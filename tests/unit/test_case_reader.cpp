@@ -1,0 +1,120 @@
+// SPDX-License-Identifier: MIT
+// Case validation: every bad input names file, line, key path and value.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "core/error.hpp"
+#include "io/case.hpp"
+
+namespace chutewear {
+namespace {
+
+// A valid case; each test breaks one line of it. Line numbers are those of this text.
+const char* kValid = R"(name: t
+materials:
+  - name: glass
+    density: 2500
+    youngs_modulus: 5.0e6
+    poisson_ratio: 0.25
+interactions:
+  - materials: [glass, glass]
+    restitution: 0.5
+    sliding_friction: 0.5
+    rolling_friction: 0.01
+time_step:
+  rayleigh_fraction: 0.2
+end_time: 0.1
+particles:
+  - position: [0, 0, 0.01]
+    radius: 0.002
+    material: glass
+walls:
+  - kind: plane
+    material: glass
+    point: [0, 0, 0]
+    normal: [0, 0, 1]
+)";
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    read_case_text(text, "case.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(CaseReader, ValidCaseParses) {
+  const Case c = read_case_text(kValid, "case.yaml");
+  EXPECT_EQ(c.world.particles.size(), 1u);
+  EXPECT_EQ(c.world.walls.size(), 1u);
+  EXPECT_EQ(c.name, "t");
+  EXPECT_DOUBLE_EQ(*c.time_step.rayleigh_fraction, 0.2);
+  EXPECT_DOUBLE_EQ(c.skin, 0.001);  // default: half the smallest radius
+}
+
+TEST(CaseReader, ErrorsNameFileLineKeyAndValue) {
+  struct Bad {
+    std::string from, to, expected;
+  };
+  const Bad cases[] = {
+      {"    radius: 0.002", "    radius: -0.002",
+       "case.yaml:17: particles[0].radius: must be > 0, got '-0.002'"},
+      {"    restitution: 0.5", "    restitution: 1.5",
+       "case.yaml:9: interactions[0].restitution: must be in (0, 1], got '1.5'"},
+      {"    poisson_ratio: 0.25", "    poisson_ratio: 0.5",
+       "case.yaml:6: materials[0].poisson_ratio: must be in (-1, 0.5), got '0.5'"},
+      {"    sliding_friction: 0.5", "    sliding_friction: -0.1",
+       "case.yaml:10: interactions[0].sliding_friction: must be ≥ 0, got '-0.1'"},
+      {"    density: 2500", "    density: .nan",
+       "case.yaml:4: materials[0].density: expected a finite number, got '.nan'"},
+      {"    density: 2500", "    density: heavy",
+       "case.yaml:4: materials[0].density: expected a number, got 'heavy'"},
+      {"    density: 2500", "    densty: 2500",
+       "case.yaml:4: materials[0].densty: unknown key 'densty' (allowed here: name, density,"},
+      {"end_time: 0.1", "end_tme: 0.1", "case.yaml:14: end_tme: unknown key 'end_tme'"},
+      {"end_time: 0.1\n", "", "case.yaml:1: end_time: required key is missing"},
+      {"    material: glass\nwalls", "    material: sand\nwalls",
+       "case.yaml:18: particles[0].material: no material of that name (defined: glass), got "
+       "'sand'"},
+      {"    normal: [0, 0, 1]", "    normal: [0, 0]",
+       "case.yaml:23: walls[0].normal: expected a list of 3 numbers [x, y, z], got [0, 0]"},
+      {"  - position: [0, 0, 0.01]", "  - position: [0, 0, -0.01]",
+       "starts behind wall 'plane0'"},
+      {"  rayleigh_fraction: 0.2", "  rayleigh_fraction: 0.2\n  value: 1e-6",
+       "case.yaml:13: time_step: give exactly one of value (seconds) and rayleigh_fraction"},
+  };
+  for (const Bad& b : cases) {
+    const std::string msg = error_of(replace(kValid, b.from, b.to));
+    EXPECT_NE(msg.find(b.expected), std::string::npos) << "expected: " << b.expected
+                                                       << "\n     got: " << msg;
+  }
+}
+
+TEST(CaseReader, MissingInteractionIsNamed) {
+  std::string text = replace(kValid, "    material: glass\n    point", "    material: steel\n    point");
+  text = replace(text, "interactions:", R"(  - name: steel
+    density: 7800
+    shear_modulus: 8e10
+    poisson_ratio: 0.3
+interactions:)");
+  EXPECT_NE(error_of(text).find("no interaction given for particles of glass on wall 'plane0' "
+                                "(steel)"),
+            std::string::npos)
+      << error_of(text);
+}
+
+TEST(CaseReader, NotYamlIsAnError) {
+  EXPECT_NE(error_of("materials: [a, b\n").find("case.yaml:"), std::string::npos);
+  EXPECT_NE(error_of("- just\n- a list\n").find("must be a YAML mapping"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace chutewear
