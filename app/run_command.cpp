@@ -89,7 +89,7 @@ int check_command(const std::string& case_path) {
             << c.world.walls.size() << " walls, " << c.world.materials.size()
             << " materials; time step " << ts.dt << " s (" << ts.dt / ts.report.rayleigh
             << " of the Rayleigh time " << ts.report.rayleigh << " s), "
-            << static_cast<long long>(std::ceil(c.end_time / ts.dt)) << " steps to "
+            << std::max(1LL, std::llround(c.end_time / ts.dt)) << " steps to "
             << c.end_time << " s\n";
   return 0;
 }

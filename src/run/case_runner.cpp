@@ -31,23 +31,20 @@ TimeStepChoice choose_time_step(const Case& c, Diagnostics& diag) {
   return choice;
 }
 
-namespace {
-
-std::uint64_t steps_for(double interval, double dt) {
-  return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(interval / dt)));
-}
-
-}  // namespace
-
 nlohmann::json run_case(Case& c, const RunOptions& options, Diagnostics& diag) {
   omp_set_num_threads(options.threads);
   const TimeStepChoice ts = choose_time_step(c, diag);
   const double dt = ts.dt;
+  // The run ends within half a step of end_time.
   const std::uint64_t total_steps =
-      static_cast<std::uint64_t>(std::ceil(c.end_time / dt - 1e-9));
-  const std::uint64_t frame_every = steps_for(c.outputs.frame_interval, dt);
-  const std::uint64_t series_every = steps_for(c.outputs.timeseries_interval, dt);
+      std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(c.end_time / dt)));
+  // Frames and timeseries rows are due when the time reaches the next multiple of their
+  // interval (to half a step), and once more at the end if the last one fell short of it.
   const std::uint64_t trace_every = c.outputs.trace_every_steps;
+  std::uint64_t frames_written = 1, rows_written = 1;
+  auto due = [dt](double time, double interval, std::uint64_t written) {
+    return time >= static_cast<double>(written) * interval - 0.5 * dt;
+  };
 
   RunOutputs out(options.out_dir, c);
   Solver solver(c.world, SolverSettings{dt, c.skin});
@@ -72,10 +69,14 @@ nlohmann::json run_case(Case& c, const RunOptions& options, Diagnostics& diag) {
     solver.step();
     const std::uint64_t s = solver.step_count();
     if (s % trace_every == 0) out.write_trace(solver, c.world);
-    if (s % series_every == 0) out.write_timeseries_row(solver, c.world);
-    if (s % frame_every == 0) {
+    if (due(solver.time(), c.outputs.timeseries_interval, rows_written)) {
+      out.write_timeseries_row(solver, c.world);
+      ++rows_written;
+    }
+    if (due(solver.time(), c.outputs.frame_interval, frames_written)) {
       out.write_frame(solver, c.world);
       out.flush();
+      ++frames_written;
     }
     if ((s & 63) == 0) {
       const auto now = Clock::now();
@@ -88,8 +89,10 @@ nlohmann::json run_case(Case& c, const RunOptions& options, Diagnostics& diag) {
   const auto end = Clock::now();
   const double wall = std::chrono::duration<double>(end - start).count();
   const std::uint64_t s = solver.step_count();
-  if (s % frame_every != 0) out.write_frame(solver, c.world);
-  if (s % series_every != 0) out.write_timeseries_row(solver, c.world);
+  const double last_frame = static_cast<double>(frames_written - 1) * c.outputs.frame_interval;
+  const double last_row = static_cast<double>(rows_written - 1) * c.outputs.timeseries_interval;
+  if (solver.time() > last_frame + 0.5 * dt) out.write_frame(solver, c.world);
+  if (solver.time() > last_row + 0.5 * dt) out.write_timeseries_row(solver, c.world);
   out.flush();
   progress(end);
 
