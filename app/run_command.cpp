@@ -18,7 +18,9 @@ namespace {
 
 std::atomic<bool> g_stop_requested{false};  // set by SIGINT/SIGTERM, read by the time loop
 
-extern "C" void request_stop(int) { g_stop_requested.store(true); }
+extern "C" void request_stop(int) {
+  g_stop_requested.store(true);
+}
 
 std::string clock_text(double seconds) {
   const long s = static_cast<long>(seconds + 0.5);
@@ -34,9 +36,9 @@ void show_progress(const RunProgress& p, bool tty) {
   const int width = 30, filled = static_cast<int>(frac * width);
   std::string bar(static_cast<std::size_t>(filled), '#');
   bar.resize(width, '.');
-  std::fprintf(stderr, "%s[%s] %3.0f%%  t = %.4g/%.4g s  elapsed %s  ETA %s%s",
-               tty ? "\r" : "", bar.c_str(), 100.0 * frac, p.time, p.end_time,
-               clock_text(p.wall_seconds).c_str(), clock_text(eta).c_str(), tty ? "" : "\n");
+  std::fprintf(stderr, "%s[%s] %3.0f%%  t = %.4g/%.4g s  elapsed %s  ETA %s%s", tty ? "\r" : "",
+               bar.c_str(), 100.0 * frac, p.time, p.end_time, clock_text(p.wall_seconds).c_str(),
+               clock_text(eta).c_str(), tty ? "" : "\n");
   if (tty && p.step == p.total_steps) std::fputc('\n', stderr);
   std::fflush(stderr);
 }
@@ -89,8 +91,8 @@ int check_command(const std::string& case_path) {
             << c.world.walls.size() << " walls, " << c.world.materials.size()
             << " materials; time step " << ts.dt << " s (" << ts.dt / ts.report.rayleigh
             << " of the Rayleigh time " << ts.report.rayleigh << " s), "
-            << std::max(1LL, std::llround(c.end_time / ts.dt)) << " steps to "
-            << c.end_time << " s\n";
+            << std::max(1LL, std::llround(c.end_time / ts.dt)) << " steps to " << c.end_time
+            << " s\n";
   return 0;
 }
 

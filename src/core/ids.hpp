@@ -12,7 +12,11 @@ enum class ParticleId : std::uint64_t {};
 /// Index into the material table.
 enum class MaterialId : std::uint32_t {};
 
-constexpr std::size_t index(MaterialId id) { return static_cast<std::size_t>(id); }
-constexpr std::uint64_t value(ParticleId id) { return static_cast<std::uint64_t>(id); }
+constexpr std::size_t index(MaterialId id) {
+  return static_cast<std::size_t>(id);
+}
+constexpr std::uint64_t value(ParticleId id) {
+  return static_cast<std::uint64_t>(id);
+}
 
 }  // namespace chutewear

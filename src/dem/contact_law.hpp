@@ -15,15 +15,15 @@ namespace chutewear {
 /// Geometry and kinematics of one contact at the current step. Sign convention (PHYSICS.md):
 /// n points from partner j to particle i, overlap > 0 in contact.
 struct ContactFrame {
-  Vec3 n;                ///< unit normal, from j to i
-  double overlap = 0.0;  ///< δn [m], > 0
-  double r_eff = 0.0;    ///< R* [m]; particle–wall: R of the particle (PHYSICS.md A1)
-  double m_eff = 0.0;    ///< m* [kg]; particle–wall: m of the particle (PHYSICS.md A1)
-  double lever_i = 0.0;  ///< distance from i's centre to the contact point [m]
-  double lever_j = 0.0;  ///< same for j; 0 for a wall
-  Vec3 v_rel;            ///< velocity of i's material point at the contact minus j's [m/s]
-  Vec3 omega_i;          ///< angular velocity of i [rad/s]
-  Vec3 omega_j;          ///< angular velocity of j (wall: its rotation rate) [rad/s]
+  Vec3 n;                        ///< unit normal, from j to i
+  double overlap = 0.0;          ///< δn [m], > 0
+  double r_eff = 0.0;            ///< R* [m]; particle–wall: R of the particle (PHYSICS.md A1)
+  double m_eff = 0.0;            ///< m* [kg]; particle–wall: m of the particle (PHYSICS.md A1)
+  double lever_i = 0.0;          ///< distance from i's centre to the contact point [m]
+  double lever_j = 0.0;          ///< same for j; 0 for a wall
+  Vec3 v_rel;                    ///< velocity of i's material point at the contact minus j's [m/s]
+  Vec3 omega_i;                  ///< angular velocity of i [rad/s]
+  Vec3 omega_j;                  ///< angular velocity of j (wall: its rotation rate) [rad/s]
   double rolling_inertia = 0.0;  ///< I_r [kg·m²], used by the EPSD model only
 };
 
@@ -35,13 +35,13 @@ struct ContactHistory {
 
 /// Forces and torques of one contact, and the quantities wall accumulators need.
 struct ContactResult {
-  Vec3 force;             ///< total force on i [N] (−force acts on j)
-  Vec3 torque_i;          ///< torque on i about its centre [N·m]
-  Vec3 torque_j;          ///< torque on j about its centre [N·m]
-  double normal_force = 0.0;   ///< signed total normal force, > 0 repulsive [N]
-  Vec3 tangential_force;  ///< tangential part of `force` [N]
-  Vec3 v_tangential;      ///< tangential relative velocity at the contact [m/s]
-  bool sliding = false;   ///< Coulomb limit reached this step
+  Vec3 force;                 ///< total force on i [N] (−force acts on j)
+  Vec3 torque_i;              ///< torque on i about its centre [N·m]
+  Vec3 torque_j;              ///< torque on j about its centre [N·m]
+  double normal_force = 0.0;  ///< signed total normal force, > 0 repulsive [N]
+  Vec3 tangential_force;      ///< tangential part of `force` [N]
+  Vec3 v_tangential;          ///< tangential relative velocity at the contact [m/s]
+  bool sliding = false;       ///< Coulomb limit reached this step
 };
 
 /// Options shared by all contacts.
@@ -67,8 +67,8 @@ struct NoRolling {
 /// damping noise), as LIGGGHTS' CDT does.
 struct ConstantTorqueRolling {
   static constexpr bool needs_inertia = false;
-  void apply(const ContactFrame& c, const PairCoefficients& p, double fn_elastic, double,
-             double, double, ContactHistory&, ContactResult& r) const {
+  void apply(const ContactFrame& c, const PairCoefficients& p, double fn_elastic, double, double,
+             double, ContactHistory&, ContactResult& r) const {
     const double magnitude = p.mu_r * fn_elastic;
     const double wi = norm(c.omega_i);
     if (wi > 0.0) r.torque_i -= (magnitude * c.lever_i / wi) * c.omega_i;
@@ -119,8 +119,8 @@ inline constexpr double kSqrtFiveSixths = 0.91287092917527685576;  // √(5/6)
 /// (LAMMPS' choice; plain projection would silently shrink it as the contact rolls).
 template <class Rolling>
 inline ContactResult evaluate_contact(const ContactFrame& c, const PairCoefficients& p,
-                                      const ContactOptions& opt, const Rolling& rolling,
-                                      double dt, ContactHistory& h) {
+                                      const ContactOptions& opt, const Rolling& rolling, double dt,
+                                      ContactHistory& h) {
   ContactResult r;
   const double sqrt_rd = std::sqrt(c.r_eff * c.overlap);
   const double kn_secant = (4.0 / 3.0) * p.e_eff * sqrt_rd;

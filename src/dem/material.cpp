@@ -56,8 +56,9 @@ bool MaterialTable::has_interaction(MaterialId a, MaterialId b) const {
 
 const Interaction& MaterialTable::interaction(MaterialId a, MaterialId b) const {
   const auto& in = interactions_[index(a) * materials_.size() + index(b)];
-  if (!in) throw std::logic_error("MaterialTable: no interaction for the pair " +
-                                  materials_[index(a)].name + " / " + materials_[index(b)].name);
+  if (!in)
+    throw std::logic_error("MaterialTable: no interaction for the pair " +
+                           materials_[index(a)].name + " / " + materials_[index(b)].name);
   return *in;
 }
 

@@ -14,9 +14,9 @@ namespace chutewear {
 /// Elastic and mass properties of one material (SI).
 struct Material {
   std::string name;
-  double density = 0.0;          ///< kg/m³
-  double youngs_modulus = 0.0;   ///< Pa
-  double poisson_ratio = 0.0;    ///< –, in (−1, 0.5)
+  double density = 0.0;         ///< kg/m³
+  double youngs_modulus = 0.0;  ///< Pa
+  double poisson_ratio = 0.0;   ///< –, in (−1, 0.5)
   /// G = E / (2 (1 + ν)) [Pa].
   double shear_modulus() const { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }
 };
@@ -30,11 +30,11 @@ struct Interaction {
 
 /// What the contact kernels need for one material pair, precomputed once.
 struct PairCoefficients {
-  double e_eff = 0.0;   ///< E* [Pa], 1/E* = (1−νi²)/Ei + (1−νj²)/Ej (PHYSICS.md A1)
-  double g_eff = 0.0;   ///< G* [Pa], 1/G* = (2−νi)/Gi + (2−νj)/Gj (PHYSICS.md A1)
-  double beta = 0.0;    ///< β = ln e / √(ln²e + π²) ≤ 0 (PHYSICS.md A3)
-  double mu_s = 0.0;    ///< sliding friction
-  double mu_r = 0.0;    ///< rolling friction
+  double e_eff = 0.0;  ///< E* [Pa], 1/E* = (1−νi²)/Ei + (1−νj²)/Ej (PHYSICS.md A1)
+  double g_eff = 0.0;  ///< G* [Pa], 1/G* = (2−νi)/Gi + (2−νj)/Gj (PHYSICS.md A1)
+  double beta = 0.0;   ///< β = ln e / √(ln²e + π²) ≤ 0 (PHYSICS.md A3)
+  double mu_s = 0.0;   ///< sliding friction
+  double mu_r = 0.0;   ///< rolling friction
 };
 
 /// E* of a pair (PHYSICS.md A1; EDEM Hertz–Mindlin page).

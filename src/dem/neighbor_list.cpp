@@ -79,8 +79,8 @@ Grid make_grid(const std::vector<Vec3>& x, double cell) {
 
 }  // namespace
 
-void build_neighbor_list(const std::vector<Vec3>& x, const std::vector<double>& radius,
-                         double skin, NeighborList& out) {
+void build_neighbor_list(const std::vector<Vec3>& x, const std::vector<double>& radius, double skin,
+                         NeighborList& out) {
   const std::size_t n = x.size();
   out.skin = skin;
   out.x_at_build = x;

@@ -28,8 +28,8 @@ struct NeighborList {
 
 /// Builds the list of all pairs with |xi − xj| < ri + rj + skin on a cell grid of cell size
 /// 2·r_max + skin. Deterministic: the result does not depend on the number of threads.
-void build_neighbor_list(const std::vector<Vec3>& x, const std::vector<double>& radius,
-                         double skin, NeighborList& out);
+void build_neighbor_list(const std::vector<Vec3>& x, const std::vector<double>& radius, double skin,
+                         NeighborList& out);
 
 /// True when some particle has moved more than skin/2 since the list was built, so a pair may
 /// have come into contact unseen (the classic Verlet criterion).

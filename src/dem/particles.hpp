@@ -23,11 +23,11 @@ struct ParticleSpec {
 /// All spheres of a world. Every array has size() entries.
 struct Particles {
   std::vector<ParticleId> id;
-  std::vector<Vec3> x;        ///< centre position [m]
-  std::vector<Vec3> v;        ///< velocity [m/s]
-  std::vector<Vec3> omega;    ///< angular velocity [rad/s]
-  std::vector<Vec3> force;    ///< total force of the last evaluation [N]
-  std::vector<Vec3> torque;   ///< total torque about the centre [N·m]
+  std::vector<Vec3> x;              ///< centre position [m]
+  std::vector<Vec3> v;              ///< velocity [m/s]
+  std::vector<Vec3> omega;          ///< angular velocity [rad/s]
+  std::vector<Vec3> force;          ///< total force of the last evaluation [N]
+  std::vector<Vec3> torque;         ///< total torque about the centre [N·m]
   std::vector<double> radius;       ///< m
   std::vector<double> mass;         ///< kg
   std::vector<double> inv_mass;     ///< 1/kg

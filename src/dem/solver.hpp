@@ -13,8 +13,8 @@ namespace chutewear {
 
 /// Numerical settings of a run.
 struct SolverSettings {
-  double dt = 0.0;      ///< time step [s]
-  double skin = 0.0;    ///< neighbour-list skin [m]
+  double dt = 0.0;    ///< time step [s]
+  double skin = 0.0;  ///< neighbour-list skin [m]
 };
 
 /// Counters of the last force evaluation.

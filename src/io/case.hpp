@@ -15,8 +15,8 @@ namespace chutewear {
 
 /// What the case asks to be written, and how often.
 struct OutputSettings {
-  double frame_interval = 0.0;        ///< s between particle VTK frames
-  double timeseries_interval = 0.0;   ///< s between timeseries.csv rows
+  double frame_interval = 0.0;       ///< s between particle VTK frames
+  double timeseries_interval = 0.0;  ///< s between timeseries.csv rows
   bool write_vtk = true;
   std::vector<ParticleId> trace_ids;  ///< particles whose state goes to trace.csv
   std::uint64_t trace_every_steps = 1;
@@ -31,14 +31,14 @@ struct TimeStepSpec {
 
 /// Everything a run needs, in SI units.
 struct Case {
-  std::string file;   ///< the case file as given
-  std::string name;   ///< used for the default output folder results/<name>
+  std::string file;  ///< the case file as given
+  std::string name;  ///< used for the default output folder results/<name>
   World world;
   TimeStepSpec time_step;
   double skin = 0.0;      ///< neighbour-list skin [m]
   double end_time = 0.0;  ///< s
   OutputSettings outputs;
-  nlohmann::json echo;    ///< the inputs as understood, with units, for summary.json
+  nlohmann::json echo;  ///< the inputs as understood, with units, for summary.json
 };
 
 /// Reads and validates a case file. Throws InputError naming file, line, key path and value.

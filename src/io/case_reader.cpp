@@ -16,8 +16,12 @@ namespace {
 
 using nlohmann::json;
 
-json with_unit(double value, const char* unit) { return json{{"value", value}, {"unit", unit}}; }
-json vec_json(const Vec3& v) { return json::array({v.x, v.y, v.z}); }
+json with_unit(double value, const char* unit) {
+  return json{{"value", value}, {"unit", unit}};
+}
+json vec_json(const Vec3& v) {
+  return json::array({v.x, v.y, v.z});
+}
 
 double positive(const YamlNode& n) {
   const double v = n.number();
@@ -36,8 +40,7 @@ MaterialId material_ref(const YamlNode& n, const MaterialTable& mt) {
   const auto id = mt.find(name);
   if (!id) {
     std::string names;
-    for (std::size_t i = 0; i < mt.size(); ++i)
-      names += (i ? ", " : "") + mt[MaterialId(i)].name;
+    for (std::size_t i = 0; i < mt.size(); ++i) names += (i ? ", " : "") + mt[MaterialId(i)].name;
     n.check(false, "no material of that name (defined: " + names + ")");
   }
   return *id;
@@ -106,8 +109,7 @@ void read_contact(const YamlNode& root, Case& c) {
                "must be one of none, constant_torque, epsd");
     }
     if (const auto d = ct->find("epsd_damping")) epsd_damping = non_negative(*d);
-    if (const auto f = ct->find("clamp_normal_force"))
-      c.world.contact.clamp_tension = f->boolean();
+    if (const auto f = ct->find("clamp_normal_force")) c.world.contact.clamp_tension = f->boolean();
   }
   if (model == "none") c.world.rolling = NoRolling{};
   if (model == "constant_torque") c.world.rolling = ConstantTorqueRolling{};
@@ -222,8 +224,8 @@ void read_fills(const YamlNode& root, Case& c) {
         f.fail(e.what());
       }
     } else if (kind == "random") {
-      f.allow_only({"kind", "material", "min", "max", "radius", "radius_min", "radius_max",
-                    "count", "seed", "velocity"});
+      f.allow_only({"kind", "material", "min", "max", "radius", "radius_min", "radius_max", "count",
+                    "seed", "velocity"});
       RandomFill r;
       r.box = read_box(f);
       if (f.has("radius")) {
@@ -274,8 +276,8 @@ void read_walls(const YamlNode& root, Case& c) {
       if (const auto o = w.find("open"))
         for (const YamlNode& side : o->elements()) {
           const std::string s = side.text();
-          side.check(s == "x_min" || s == "x_max" || s == "y_min" || s == "y_max" ||
-                         s == "z_min" || s == "z_max",
+          side.check(s == "x_min" || s == "x_max" || s == "y_min" || s == "y_max" || s == "z_min" ||
+                         s == "z_max",
                      "must be one of x_min, x_max, y_min, y_max, z_min, z_max");
           open.push_back(s);
         }
@@ -388,8 +390,7 @@ Case parse(const YamlNode& root, const std::string& file) {
                    "end_time", "particles", "fills", "walls", "outputs"});
   Case c;
   c.file = file;
-  c.name = root.has("name") ? root["name"].text()
-                            : std::filesystem::path(file).stem().string();
+  c.name = root.has("name") ? root["name"].text() : std::filesystem::path(file).stem().string();
   c.echo["name"] = c.name;
   read_materials(root, c);
   if (root.has("interactions")) read_interactions(root, c);
@@ -410,7 +411,9 @@ Case parse(const YamlNode& root, const std::string& file) {
 
 }  // namespace
 
-Case read_case(const std::string& path) { return parse(YamlNode::load_file(path), path); }
+Case read_case(const std::string& path) {
+  return parse(YamlNode::load_file(path), path);
+}
 
 Case read_case_text(const std::string& text, const std::string& file) {
   return parse(YamlNode::load_string(text, file), file);

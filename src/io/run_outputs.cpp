@@ -57,10 +57,10 @@ void RunOutputs::write_frame(const Solver& solver, const World& world) {
 void RunOutputs::write_timeseries_row(const Solver& solver, const World& world) {
   const StateTotals t = compute_totals(world);
   const ContactCounts& cc = solver.contact_counts();
-  timeseries_ << solver.time() << ',' << solver.step_count() << ',' << world.particles.size()
-              << ',' << t.kinetic_translational << ',' << t.kinetic_rotational << ','
-              << t.potential << ',' << cc.particle_particle << ',' << cc.particle_wall << ','
-              << t.max_speed << ',' << solver.neighbor_rebuilds() << '\n';
+  timeseries_ << solver.time() << ',' << solver.step_count() << ',' << world.particles.size() << ','
+              << t.kinetic_translational << ',' << t.kinetic_rotational << ',' << t.potential << ','
+              << cc.particle_particle << ',' << cc.particle_wall << ',' << t.max_speed << ','
+              << solver.neighbor_rebuilds() << '\n';
 }
 
 void RunOutputs::write_trace(const Solver& solver, const World& world) {

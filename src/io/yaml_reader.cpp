@@ -29,7 +29,9 @@ YamlNode YamlNode::load_string(const std::string& text, const std::string& file)
   }
 }
 
-bool YamlNode::has(const std::string& key) const { return node_.IsMap() && node_[key]; }
+bool YamlNode::has(const std::string& key) const {
+  return node_.IsMap() && node_[key];
+}
 
 YamlNode YamlNode::operator[](const std::string& key) const {
   if (!node_.IsMap()) fail("expected a mapping with key '" + key + "'");

@@ -41,11 +41,11 @@ class YamlNode {
   /// Error if this map has a key outside `allowed` (the message lists the allowed keys).
   void allow_only(std::initializer_list<const char*> allowed) const;
 
-  double number() const;          ///< finite real number
-  std::uint64_t count() const;    ///< non-negative integer
+  double number() const;        ///< finite real number
+  std::uint64_t count() const;  ///< non-negative integer
   bool boolean() const;
-  std::string text() const;       ///< a scalar as written
-  Vec3 vec3() const;              ///< sequence of 3 finite numbers
+  std::string text() const;  ///< a scalar as written
+  Vec3 vec3() const;         ///< sequence of 3 finite numbers
   /// Throws "FILE:LINE: PATH: <message>, got <value>" unless `ok`.
   void check(bool ok, const std::string& message) const;
   /// Throws "FILE:LINE: PATH: <message>" (no value echoed).

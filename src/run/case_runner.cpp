@@ -22,8 +22,8 @@ TimeStepChoice choose_time_step(const Case& c, Diagnostics& diag) {
   if (steps_per_contact < 10.0) {
     std::ostringstream msg;
     msg << c.file << ": time step " << choice.dt << " s resolves the shortest Hertz contact ("
-        << choice.report.shortest_pair << ", " << choice.report.contact_time << " s at "
-        << v << " m/s) with only " << steps_per_contact
+        << choice.report.shortest_pair << ", " << choice.report.contact_time << " s at " << v
+        << " m/s) with only " << steps_per_contact
         << " steps; 10 or more are needed for accurate forces (Rayleigh time "
         << choice.report.rayleigh << " s)";
     diag.warn(msg.str());

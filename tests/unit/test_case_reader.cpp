@@ -86,20 +86,20 @@ TEST(CaseReader, ErrorsNameFileLineKeyAndValue) {
        "'sand'"},
       {"    normal: [0, 0, 1]", "    normal: [0, 0]",
        "case.yaml:23: walls[0].normal: expected a list of 3 numbers [x, y, z], got [0, 0]"},
-      {"  - position: [0, 0, 0.01]", "  - position: [0, 0, -0.01]",
-       "starts behind wall 'plane0'"},
+      {"  - position: [0, 0, 0.01]", "  - position: [0, 0, -0.01]", "starts behind wall 'plane0'"},
       {"  rayleigh_fraction: 0.2", "  rayleigh_fraction: 0.2\n  value: 1e-6",
        "case.yaml:13: time_step: give exactly one of value (seconds) and rayleigh_fraction"},
   };
   for (const Bad& b : cases) {
     const std::string msg = error_of(replace(kValid, b.from, b.to));
-    EXPECT_NE(msg.find(b.expected), std::string::npos) << "expected: " << b.expected
-                                                       << "\n     got: " << msg;
+    EXPECT_NE(msg.find(b.expected), std::string::npos)
+        << "expected: " << b.expected << "\n     got: " << msg;
   }
 }
 
 TEST(CaseReader, MissingInteractionIsNamed) {
-  std::string text = replace(kValid, "    material: glass\n    point", "    material: steel\n    point");
+  std::string text =
+      replace(kValid, "    material: glass\n    point", "    material: steel\n    point");
   text = replace(text, "interactions:", R"(  - name: steel
     density: 7800
     shear_modulus: 8e10

@@ -47,8 +47,7 @@ TEST(ContactLaw, NormalDampingOpposesApproachAndAllowsTension) {
   h = {};
   EXPECT_LT(evaluate_contact(c, p, {}, NoRolling{}, 1e-6, h).normal_force, 0.0);
   h = {};
-  EXPECT_EQ(evaluate_contact(c, p, ContactOptions{true}, NoRolling{}, 1e-6, h).normal_force,
-            0.0);
+  EXPECT_EQ(evaluate_contact(c, p, ContactOptions{true}, NoRolling{}, 1e-6, h).normal_force, 0.0);
 }
 
 TEST(ContactLaw, TangentialSpringThenCoulombCap) {
