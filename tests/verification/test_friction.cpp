@@ -1,0 +1,197 @@
+// SPDX-License-Identifier: MIT
+// Tests 3, 4 and 8: Coulomb sliding and Mindlin sticking of one sphere on a plane, against
+// rigid-body mechanics (PHYSICS.md A4). Rolling resistance is off (NoRolling) throughout.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "verification_support.hpp"
+
+namespace chutewear::verification {
+namespace {
+
+// 10 µs resolves the stiffest oscillation of these contacts (tangential spring coupled with
+// rotation, ω = √(3.5 St/m) ≈ 5300 rad/s) with ω·dt ≈ 0.05, ~120 steps per period.
+constexpr double kDt = 1e-5;
+// Restitution 0.5 damps the normal and tangential start-up transients within a few periods.
+constexpr double kRestitution = 0.5;
+
+// Slip velocity of the contact point along +x for a sphere moving along +x on the floor
+// (v − ℓ ωy, ℓ the contact lever; zero when rolling without slipping).
+double slip(const SphereOnFloor& s) {
+  return s.world.particles.v[0].x - s.lever() * s.world.particles.omega[0].y;
+}
+
+// Test 3: a sphere thrown along the floor without spin slides, decelerating at μg while
+// friction spins it up, until v − Rω = 0 at t* = 2 v0 / (7 μ g); then it rolls at 5/7 v0
+// (angular momentum about the contact point is conserved). Classic result, e.g. Shapiro's
+// billiard-ball problem; PHYSICS.md A4 gives the Coulomb law.
+TEST(Friction, SlidingSphereEndsRollingAtFiveSevenths) {
+  const ScopedThreads one_thread(1);
+  constexpr double v0 = 1.0, mu = 0.3;
+  SphereOnFloor s = sphere_on_floor(Interaction{kRestitution, mu, 0.0}, NoRolling{},
+                                    {0, 0, -kGravity}, {v0, 0, 0}, {});
+  const double t_star = 2.0 * v0 / (7.0 * mu * kGravity);
+  Solver solver(s.world, SolverSettings{kDt, 0.001});
+  const std::vector<Vec3>& v = s.world.particles.v;
+
+  run_to(solver, 0.2 * t_star);
+  const double v_a = v[0].x;
+  run_to(solver, 0.8 * t_star);
+  const double deceleration = (v_a - v[0].x) / (0.6 * t_star);
+  // First zero crossing of the slip velocity, interpolated within the step.
+  double t_roll = -1.0, previous = slip(s);
+  while (t_roll < 0.0 && solver.time() < 2.0 * t_star) {
+    solver.step();
+    const double now = slip(s);
+    if (now <= 0.0) t_roll = solver.time() - kDt * now / (now - previous);
+    previous = now;
+  }
+  run_to(solver, 1.5 * t_star);
+  const double v_final = v[0].x;
+
+  record("deceleration_error", rel_error(deceleration, mu * kGravity));
+  record("transition_time_error", rel_error(t_roll, t_star));
+  record("final_velocity_error", rel_error(v_final, 5.0 / 7.0 * v0));
+  // Sliding: the friction force is exactly μ|Fn| and Fn = mg at the static overlap; the
+  // remaining error is the normal force's start-up ripple, ~1e-4. 0.5 % as for the final speed.
+  EXPECT_LT(rel_error(deceleration, mu * kGravity), 5e-3) << deceleration;
+  // The crossing is sharp: the Coulomb force holds until the slip vanishes and the Mindlin
+  // spring only takes over after it. 1 % (the issue allows a few) covers the start-up ripple
+  // of the normal force, which shifts μ|Fn| by ~1e-4.
+  EXPECT_LT(rel_error(t_roll, t_star), 1e-2) << t_roll << " vs " << t_star;
+  // 5/7 holds up to the lever R − δ/2 ≠ R (relative 0.3 δ/R ≈ 1e-4) and the tangential
+  // oscillation left after the stick (damped below 1e-4 by 1.5 t*): the issue's 0.5 %.
+  EXPECT_LT(rel_error(v_final, 5.0 / 7.0 * v0), 5e-3) << v_final;
+  EXPECT_LT(std::abs(slip(s)), 1e-3 * v0);
+}
+
+// Test 4: a sphere released from rest on an incline of angle θ (gravity tilted by θ about y,
+// the floor stays z = 0). It rolls without slipping at a = 5/7 g sinθ if μ ≥ 2/7 tanθ, else it
+// slides at a = g (sinθ − μ cosθ) (rigid-body mechanics with the Coulomb law of PHYSICS.md A4).
+struct InclineRun {
+  double acceleration = 0.0;  ///< along the incline, measured between 20 and 100 ms [m/s²]
+  double slip_ratio = 0.0;    ///< slip velocity / velocity at the end
+};
+
+InclineRun run_incline(double theta, double mu) {
+  const ScopedThreads one_thread(1);
+  const Vec3 g{kGravity * std::sin(theta), 0.0, -kGravity * std::cos(theta)};
+  SphereOnFloor s = sphere_on_floor(Interaction{kRestitution, mu, 0.0}, NoRolling{}, g, {}, {});
+  Solver solver(s.world, SolverSettings{kDt, 0.001});
+  // Start after the tangential spring has loaded (20 ms ≈ 20 damped periods).
+  run_to(solver, 0.02);
+  const double v_a = s.world.particles.v[0].x;
+  run_to(solver, 0.1);
+  const double v_b = s.world.particles.v[0].x;
+  return {(v_b - v_a) / 0.08, slip(s) / v_b};
+}
+
+// Acceleration to 0.5 %: the contact forces are exact in equilibrium; what is left is the
+// damped start-up ripple and the lever R − δ/2 (≈ 1e-4 relative). Same bound as test 3.
+constexpr double kInclineTolerance = 5e-3;
+constexpr double kTheta = 20.0 * std::numbers::pi / 180.0;  // 2/7 tanθ = 0.104
+
+TEST(Friction, InclineRollsWithoutSlipWhenFrictionSuffices) {
+  const InclineRun r = run_incline(kTheta, 0.5);
+  const double expected = 5.0 / 7.0 * kGravity * std::sin(kTheta);
+  record("rolling_acceleration_error", rel_error(r.acceleration, expected));
+  EXPECT_LT(rel_error(r.acceleration, expected), kInclineTolerance) << r.acceleration;
+  // Rolling: the contact point only creeps through the stuck spring's oscillation.
+  EXPECT_LT(std::abs(r.slip_ratio), 1e-3);
+}
+
+TEST(Friction, InclineSlidesWhenFrictionIsTooLow) {
+  constexpr double mu = 0.05;
+  const InclineRun r = run_incline(kTheta, mu);
+  const double expected = kGravity * (std::sin(kTheta) - mu * std::cos(kTheta));
+  record("sliding_acceleration_error", rel_error(r.acceleration, expected));
+  EXPECT_LT(rel_error(r.acceleration, expected), kInclineTolerance) << r.acceleration;
+  // Sliding: slip grows as (a − ℓα) t, here ≈ 0.6 of the velocity.
+  EXPECT_GT(r.slip_ratio, 0.5);
+}
+
+// Test 8: Mindlin spring below the Coulomb limit. The sphere's rotation is locked (zero inverse
+// inertia), so it is a block with a Hertzian foot, and a horizontal body force F (gravity
+// tilted) is carried by the tangential spring alone. Below μmg it must settle at the spring's
+// static stretch F / St with St = 8 G* √(R δ) (PHYSICS.md A4); above μmg it must slide at
+// (F − μmg)/m.
+struct PushRun {
+  SphereOnFloor sphere;
+  double max_displacement = 0.0;  ///< m
+  double v_sample = 0.0;          ///< velocity at the sample time [m/s]
+};
+
+PushRun push(double force_ratio, double mu, double t_sample, double duration) {
+  PushRun r{sphere_on_floor(Interaction{kRestitution, mu, 0.0}, NoRolling{},
+                            {force_ratio * mu * kGravity, 0, -kGravity}, {}, {}),
+            0.0, 0.0};
+  Particles& p = r.sphere.world.particles;
+  p.inv_inertia[0] = 0.0;
+  Solver solver(r.sphere.world, SolverSettings{kDt, 0.001});
+  run_to(solver, t_sample);
+  r.v_sample = p.v[0].x;
+  while (solver.time() < duration - 0.5 * kDt) {
+    solver.step();
+    r.max_displacement = std::max(r.max_displacement, std::abs(p.x[0].x));
+  }
+  return r;
+}
+
+TEST(Mindlin, PushBelowCoulombLimitSticksAtSpringStretch) {
+  const ScopedThreads one_thread(1);
+  constexpr double mu = 0.5, ratio = 0.5;
+  // 50 ms is ~20 periods of the stuck spring with damping ratio ≈ 0.2: the transient decays
+  // by e^{-28}.
+  const PushRun r = push(ratio, mu, 0.0, 0.05);
+  const SphereOnFloor& s = r.sphere;
+  const double stretch =
+      ratio * mu * s.mass * kGravity / (8.0 * s.g_eff * std::sqrt(s.radius * s.overlap));
+  const double x = s.world.particles.x[0].x;
+  record("stretch_error", rel_error(x, stretch));
+  record("overshoot", r.max_displacement / stretch);
+  // The stretch is exact at equilibrium (the spring's history is the displacement itself);
+  // 1e-3 covers the decayed transient and rounding, and catches a wrong G* (≥ 10 % off).
+  EXPECT_LT(rel_error(x, stretch), 1e-3) << x << " vs " << stretch;
+  // Stuck: the step response of the damped spring overshoots by less than 2× (1.53× at ζ=0.2);
+  // the stretch itself is 1e-6 of the radius.
+  EXPECT_LT(r.max_displacement, 2.0 * stretch);
+  EXPECT_LT(std::abs(s.world.particles.v[0].x), 1e-9);
+}
+
+TEST(Mindlin, PushAboveCoulombLimitSlides) {
+  const ScopedThreads one_thread(1);
+  constexpr double mu = 0.5, ratio = 1.5;
+  // Measured from 10 ms on, after the spring has loaded up to the limit.
+  const PushRun r = push(ratio, mu, 0.01, 0.05);
+  const double a = (r.sphere.world.particles.v[0].x - r.v_sample) / 0.04;
+  const double expected = (ratio - 1.0) * mu * kGravity;  // (F − μmg)/m
+  record("sliding_acceleration_error", rel_error(a, expected));
+  // Sliding: the friction force is μ|Fn| exactly; 0.5 % as in tests 3 and 4.
+  EXPECT_LT(rel_error(a, expected), 5e-3) << a;
+}
+
+// A contact that exists at t = 0 anchors its Mindlin spring where the sphere starts. Given a
+// small tangential kick (far below sliding: St·v/ω ≈ 0.06 μmg) and no push, the damped spring
+// must bring it back to that anchor: its stretch is the displacement since contact start.
+TEST(Mindlin, StuckSphereReturnsToItsAnchor) {
+  const ScopedThreads one_thread(1);
+  constexpr double kick = 1e-4;  // m/s
+  SphereOnFloor s = sphere_on_floor(Interaction{kRestitution, 0.5, 0.0}, NoRolling{},
+                                    {0, 0, -kGravity}, {kick, 0, 0}, {});
+  s.world.particles.inv_inertia[0] = 0.0;
+  Solver solver(s.world, SolverSettings{kDt, 0.001});
+  run_to(solver, 0.05);  // the transient decays by e^{-28}, as above
+  const double amplitude =
+      kick / std::sqrt(8.0 * s.g_eff * std::sqrt(s.radius * s.overlap) / s.mass);  // v/ω
+  const double x = s.world.particles.x[0].x;
+  record("offset_over_amplitude", x / amplitude);
+  // 1e-3 of the oscillation amplitude: far above rounding, far below the one-step offset
+  // ω·dt ≈ 3 % that an extra history increment at t = 0 would leave.
+  EXPECT_LT(std::abs(x), 1e-3 * amplitude) << "rest offset " << x << " m";
+}
+
+}  // namespace
+}  // namespace chutewear::verification
