@@ -1,0 +1,11 @@
+# SPDX-License-Identifier: MIT
+# FEM tests (docs/validation-fem.md): element kernels, plate and beam theory, solver, input.
+chutewear_add_test_exe(fem_tests
+  test_element.cpp
+  test_plate_theory.cpp
+  test_solver.cpp)
+target_compile_definitions(fem_tests PRIVATE CHUTEWEAR_FEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# Benchmark driver (not a test): bench/fem/run_bench.sh runs it.
+add_executable(fem_bench ${CMAKE_CURRENT_SOURCE_DIR}/../../bench/fem/fem_bench.cpp)
+target_link_libraries(fem_bench PRIVATE chutewear)
