@@ -21,6 +21,9 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenMP REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# sqrt without the errno branch: lets the compiler emit one instruction in the contact kernels.
+# (No -ffast-math: results must stay reproducible and IEEE.)
+add_compile_options(-fno-math-errno)
 if(CHUTEWEAR_NATIVE)
   add_compile_options(-march=native)
 endif()

@@ -118,7 +118,7 @@ inline constexpr double kSqrtFiveSixths = 0.91287092917527685576;  // √(5/6)
 /// added (PHYSICS.md A4). ξt is rotated into the current tangent plane keeping its length
 /// (LAMMPS' choice; plain projection would silently shrink it as the contact rolls).
 template <class Rolling>
-inline ContactResult evaluate_contact(const ContactFrame& c, const PairCoefficients& p,
+[[gnu::always_inline]] inline ContactResult evaluate_contact(const ContactFrame& c, const PairCoefficients& p,
                                       const ContactOptions& opt, const Rolling& rolling, double dt,
                                       ContactHistory& h) {
   ContactResult r;

@@ -7,6 +7,7 @@ namespace chutewear {
 
 Solver::Solver(World& world, SolverSettings settings) : world_(world), settings_(settings) {
   wall_history_.assign(world_.walls.size() * world_.particles.size(), ContactHistory{});
+  wall_touching_.assign(wall_history_.size(), 0);
   rebuild_neighbors();
   compute_forces();
 }
@@ -18,6 +19,7 @@ void Solver::rebuild_neighbors() {
   // Carry the history of pairs present in both lists over (rows are sorted by partner, so a
   // merge per row finds them); new pairs start with an empty history.
   std::vector<ContactHistory> history(fresh.pair_count());
+  std::vector<std::uint8_t> touching(fresh.pair_count(), 0);
   if (!list_.row_start.empty()) {
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
 #pragma omp parallel for schedule(static)
@@ -26,13 +28,17 @@ void Solver::rebuild_neighbors() {
       const std::uint32_t a_end = list_.row_start[i + 1];
       for (std::uint32_t b = fresh.row_start[i]; b < fresh.row_start[i + 1]; ++b) {
         while (a < a_end && list_.partner[a] < fresh.partner[b]) ++a;
-        if (a < a_end && list_.partner[a] == fresh.partner[b]) history[b] = pair_history_[a];
+        if (a < a_end && list_.partner[a] == fresh.partner[b]) {
+          history[b] = pair_history_[a];
+          touching[b] = pair_touching_[a];
+        }
       }
     }
   }
   list_ = std::move(fresh);
   pair_history_ = std::move(history);
-  pair_force_.assign(list_.pair_count(), PairForce{});
+  pair_touching_ = std::move(touching);
+  pair_force_.resize(list_.pair_count());
   ++rebuilds_;
 }
 
@@ -87,10 +93,13 @@ void Solver::pair_forces(const Rolling& rolling) {
       const double rj = p.radius[j];
       const double r_sum = ri + rj;
       if (dist2 >= r_sum * r_sum) {
-        pair_history_[k] = ContactHistory{};
-        pair_force_[k] = PairForce{};
+        if (pair_touching_[k]) {
+          pair_touching_[k] = 0;
+          pair_history_[k] = ContactHistory{};
+        }
         continue;
       }
+      pair_touching_[k] = 1;
       ++touching;
       const double dist = std::sqrt(dist2);
       ContactFrame c;
@@ -134,22 +143,29 @@ void Solver::sum_forces(const Rolling& rolling) {
     Vec3 f = p.mass[i] * g;
     Vec3 t{};
     for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
+      if (!pair_touching_[k]) continue;
       f += pair_force_[k].force;
       t += pair_force_[k].torque_i;
     }
     for (std::uint32_t s = list_.in_start[i]; s < list_.in_start[i + 1]; ++s) {
-      const PairForce& pf = pair_force_[list_.in_pair[s]];
-      f -= pf.force;
-      t += pf.torque_j;
+      const std::uint32_t k = list_.in_pair[s];
+      if (!pair_touching_[k]) continue;
+      f -= pair_force_[k].force;
+      t += pair_force_[k].torque_j;
     }
     for (std::size_t w = 0; w < world_.walls.size(); ++w) {
       const PlaneWall& wall = world_.walls[w];
-      ContactHistory& h = wall_history_[w * n_particles + i];
+      const std::size_t slot = w * n_particles + i;
       const WallContactPoint wc = wall.contact(p.x[i], p.radius[i]);
       if (wc.overlap <= 0.0) {
-        h = ContactHistory{};
+        if (wall_touching_[slot]) {
+          wall_touching_[slot] = 0;
+          wall_history_[slot] = ContactHistory{};
+        }
         continue;
       }
+      wall_touching_[slot] = 1;
+      ContactHistory& h = wall_history_[slot];
       ++wall_touching;
       ContactFrame c;
       c.n = wc.normal;

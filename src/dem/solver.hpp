@@ -62,9 +62,14 @@ class Solver {
   std::uint64_t rebuilds_ = 0;
   ContactCounts counts_;
   NeighborList list_;
-  std::vector<ContactHistory> pair_history_;  // per neighbour-list entry
-  std::vector<PairForce> pair_force_;         // per neighbour-list entry
-  std::vector<ContactHistory> wall_history_;  // wall-major: [w * n + i]
+  // Per neighbour-list entry: whether the pair touches, its history and its forces. Forces of
+  // non-touching entries are stale and never read; histories are cleared when a contact ends.
+  std::vector<std::uint8_t> pair_touching_;
+  std::vector<ContactHistory> pair_history_;
+  std::vector<PairForce> pair_force_;
+  // Per (wall, particle), wall-major [w * n + i]: touching flag and history.
+  std::vector<std::uint8_t> wall_touching_;
+  std::vector<ContactHistory> wall_history_;
 };
 
 }  // namespace chutewear
