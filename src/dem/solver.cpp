@@ -9,7 +9,9 @@ Solver::Solver(World& world, SolverSettings settings) : world_(world), settings_
   wall_history_.assign(world_.walls.size() * world_.particles.size(), ContactHistory{});
   wall_touching_.assign(wall_history_.size(), 0);
   rebuild_neighbors();
-  compute_forces();
+  // The initial forces must not advance the springs: the first step's evaluation adds the
+  // tangential displacement of that step, and no time has passed yet.
+  compute_forces(0.0);
 }
 
 void Solver::rebuild_neighbors() {
@@ -54,7 +56,7 @@ void Solver::step() {
     p.x[i] += dt * p.v[i];
   }
   if (neighbor_list_outdated(p.x, list_)) rebuild_neighbors();
-  compute_forces();
+  compute_forces(dt);
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     p.v[i] += (half_dt * p.inv_mass[i]) * p.force[i];
@@ -64,22 +66,21 @@ void Solver::step() {
   ++steps_;
 }
 
-void Solver::compute_forces() {
+void Solver::compute_forces(double spring_dt) {
   std::visit(
-      [this](const auto& rolling) {
-        pair_forces(rolling);
-        sum_forces(rolling);
+      [this, spring_dt](const auto& rolling) {
+        pair_forces(rolling, spring_dt);
+        sum_forces(rolling, spring_dt);
       },
       world_.rolling);
 }
 
 // Pass 1: one force evaluation per touching pair, stored per list entry.
 template <class Rolling>
-void Solver::pair_forces(const Rolling& rolling) {
+void Solver::pair_forces(const Rolling& rolling, double dt) {
   const Particles& p = world_.particles;
   const MaterialTable& mt = world_.materials;
   const ContactOptions opt = world_.contact;
-  const double dt = settings_.dt;
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
   std::uint64_t touching = 0;
 #pragma omp parallel for schedule(static) reduction(+ : touching)
@@ -129,11 +130,10 @@ void Solver::pair_forces(const Rolling& rolling) {
 
 // Pass 2: per particle, gravity + its pair entries in list order + walls in case order.
 template <class Rolling>
-void Solver::sum_forces(const Rolling& rolling) {
+void Solver::sum_forces(const Rolling& rolling, double dt) {
   Particles& p = world_.particles;
   const MaterialTable& mt = world_.materials;
   const ContactOptions opt = world_.contact;
-  const double dt = settings_.dt;
   const Vec3 g = world_.gravity;
   const std::size_t n_particles = p.size();
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(n_particles);

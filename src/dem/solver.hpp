@@ -49,11 +49,12 @@ class Solver {
   };
 
   void rebuild_neighbors();
-  void compute_forces();
+  /// Evaluates all forces; `spring_dt` is the time over which contact springs advance.
+  void compute_forces(double spring_dt);
   template <class Rolling>
-  void pair_forces(const Rolling& rolling);
+  void pair_forces(const Rolling& rolling, double spring_dt);
   template <class Rolling>
-  void sum_forces(const Rolling& rolling);
+  void sum_forces(const Rolling& rolling, double spring_dt);
 
   World& world_;
   SolverSettings settings_;
