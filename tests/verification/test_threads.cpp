@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: MIT
+// Test 7: the solver's promise (solver.hpp) that results are bitwise the same for any thread
+// count: a few hundred spheres falling into a box with friction and rolling friction, stepped
+// once on 1 and once on 2 OpenMP threads from the same initial state.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "dem/fill.hpp"
+#include "verification_support.hpp"
+
+namespace chutewear::verification {
+namespace {
+
+struct State {
+  std::vector<Vec3> x, v, omega;
+  std::uint64_t contacts = 0;  ///< contacts at the end (the run must exercise them)
+  std::uint64_t rebuilds = 0;  ///< neighbour-list builds (and history carry-overs)
+};
+
+State run(int threads) {
+  const ScopedThreads scoped(threads);
+  EXPECT_EQ(omp_get_max_threads(), threads);
+  World w;
+  const Material solid = soft_solid(), liner = soft_liner();
+  const MaterialId ball = w.materials.add(solid);
+  const MaterialId box = w.materials.add(liner);
+  w.materials.set_interaction(ball, ball, Interaction{0.5, 0.5, 0.05});
+  w.materials.set_interaction(ball, box, Interaction{0.4, 0.4, 0.08});
+  w.rolling = ConstantTorqueRolling{};
+  w.walls = {PlaneWall{"floor", {0, 0, 0}, {0, 0, 1}, box},
+             PlaneWall{"x0", {0, 0, 0}, {1, 0, 0}, box},
+             PlaneWall{"x1", {0.04, 0, 0}, {-1, 0, 0}, box},
+             PlaneWall{"y0", {0, 0, 0}, {0, 1, 0}, box},
+             PlaneWall{"y1", {0, 0.04, 0}, {0, -1, 0}, box}};
+  RandomFill fill;
+  fill.box = {{0.003, 0.003, 0.003}, {0.037, 0.037, 0.05}};
+  fill.radius_min = 0.0015;
+  fill.radius_max = 0.0025;
+  fill.count = 300;
+  fill.seed = 7;
+  fill.velocity = {0.1, -0.05, -0.5};
+  fill.material = ball;
+  for (const ParticleSpec& sp : generate(fill)) w.particles.add(sp, solid.density);
+
+  // 5 µs is ~25 steps per contact of the smallest spheres at 1 m/s; 12000 steps (60 ms) let most
+  // spheres land on the floor and on each other.
+  Solver solver(w, SolverSettings{5e-6, 5e-4});
+  for (int k = 0; k < 12000; ++k) solver.step();
+  const ContactCounts& c = solver.contact_counts();
+  return {w.particles.x, w.particles.v, w.particles.omega, c.particle_particle + c.particle_wall,
+          solver.neighbor_rebuilds()};
+}
+
+void expect_bitwise_equal(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].x, b[i].x) << "particle " << i;
+    EXPECT_EQ(a[i].y, b[i].y) << "particle " << i;
+    EXPECT_EQ(a[i].z, b[i].z) << "particle " << i;
+  }
+}
+
+TEST(Threads, OneAndTwoThreadsGiveBitwiseIdenticalResults) {
+  const State one = run(1);
+  const State two = run(2);
+  record("contacts", static_cast<double>(one.contacts));
+  record("neighbor_rebuilds", static_cast<double>(one.rebuilds));
+  // The run must have exercised contacts and history carry-over across rebuilds.
+  EXPECT_GT(one.contacts, 100u);
+  EXPECT_GT(one.rebuilds, 2u);
+  // Exact equality: no tolerance, this is the determinism contract.
+  EXPECT_EQ(one.contacts, two.contacts);
+  EXPECT_EQ(one.rebuilds, two.rebuilds);
+  expect_bitwise_equal(one.x, two.x);
+  expect_bitwise_equal(one.v, two.v);
+  expect_bitwise_equal(one.omega, two.omega);
+}
+
+}  // namespace
+}  // namespace chutewear::verification
