@@ -114,8 +114,8 @@ inline constexpr double kSqrtFiveSixths = 0.91287092917527685576;  // √(5/6)
 /// Evaluates one Hertz–Mindlin contact and updates its history.
 /// Normal: Fn = 4/3 E* √R* δ^{3/2} − γn vn, γn = −2√(5/6) β √(Sn m*), Sn = 2E*√(R*δ)
 /// (PHYSICS.md A2, A3; EDEM Hertz–Mindlin page). Tangential: Ft = −St ξt − γt vt,
-/// St = 8G*√(R*δ), |Ft| ≤ μs|Fn|; at the limit the spring is reset to −Ft/St and no damping is
-/// added (PHYSICS.md A4). ξt is rotated into the current tangent plane keeping its length
+/// St = 8G*√(R*δ), |Ft| ≤ μs|Fn| for the total (spring + dashpot); at the limit the spring is
+/// reset to −Ft/St (PHYSICS.md A4). ξt is rotated into the current tangent plane keeping its length
 /// (LAMMPS' choice; plain projection would silently shrink it as the contact rolls).
 template <class Rolling>
 [[gnu::always_inline]] inline ContactResult evaluate_contact(const ContactFrame& c, const PairCoefficients& p,
@@ -143,15 +143,15 @@ template <class Rolling>
     h.shear = in_plane;
   }
   h.shear += dt * vt;
-  Vec3 ft = -st * h.shear;
+  // Spring and dashpot act in parallel; the slider caps their sum at μs|Fn| (a strict Coulomb
+  // limit). At the cap the spring is reset to the capped force, −Ft/St (PHYSICS.md A4).
+  Vec3 ft = -st * h.shear - (damping_factor * std::sqrt(st * c.m_eff)) * vt;
   const double ft_max = p.mu_s * std::abs(fn);
   const double ft_len2 = norm2(ft);
   if (ft_len2 > ft_max * ft_max) {
     ft *= ft_max / std::sqrt(ft_len2);
     h.shear = ft * (-1.0 / st);
     r.sliding = true;
-  } else {
-    ft -= (damping_factor * std::sqrt(st * c.m_eff)) * vt;
   }
   r.tangential_force = ft;
   r.force = fn * c.n + ft;

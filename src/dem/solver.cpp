@@ -40,7 +40,7 @@ void Solver::rebuild_neighbors() {
   list_ = std::move(fresh);
   pair_history_ = std::move(history);
   pair_touching_ = std::move(touching);
-  pair_force_.resize(list_.pair_count());
+  pair_share_.resize(list_.pair_count());
   ++rebuilds_;
 }
 
@@ -68,25 +68,26 @@ void Solver::step() {
 
 void Solver::compute_forces(double spring_dt) {
   std::visit(
-      [this, spring_dt](const auto& rolling) {
-        pair_forces(rolling, spring_dt);
-        sum_forces(rolling, spring_dt);
-      },
+      [this, spring_dt](const auto& rolling) { own_contacts(rolling, spring_dt); },
       world_.rolling);
+  gather_partner_shares();
 }
 
-// Pass 1: one force evaluation per touching pair, stored per list entry.
+// Pass 1, per particle i: its own half-list row (one evaluation per touching pair, the share
+// of partner j stored in the entry) and its walls. Writes only i's force and torque.
 template <class Rolling>
-void Solver::pair_forces(const Rolling& rolling, double dt) {
-  const Particles& p = world_.particles;
+void Solver::own_contacts(const Rolling& rolling, double dt) {
+  Particles& p = world_.particles;
   const MaterialTable& mt = world_.materials;
   const ContactOptions opt = world_.contact;
-  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
-  std::uint64_t touching = 0;
-#pragma omp parallel for schedule(static) reduction(+ : touching)
+  const std::size_t n_particles = p.size();
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(n_particles);
+  std::uint64_t touching = 0, wall_touching = 0;
+#pragma omp parallel for schedule(static) reduction(+ : touching, wall_touching)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const Vec3 xi = p.x[i];
     const double ri = p.radius[i];
+    Vec3 f{}, t{};
     for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
       const std::uint32_t j = list_.partner[k];
       const Vec3 d = xi - p.x[j];
@@ -122,41 +123,14 @@ void Solver::pair_forces(const Rolling& rolling, double dt) {
       }
       const ContactResult r = evaluate_contact(c, mt.pair(p.material[i], p.material[j]), opt,
                                                rolling, dt, pair_history_[k]);
-      pair_force_[k] = PairForce{r.force, r.torque_i, r.torque_j};
-    }
-  }
-  counts_.particle_particle = touching;
-}
-
-// Pass 2: per particle, gravity + its pair entries in list order + walls in case order.
-template <class Rolling>
-void Solver::sum_forces(const Rolling& rolling, double dt) {
-  Particles& p = world_.particles;
-  const MaterialTable& mt = world_.materials;
-  const ContactOptions opt = world_.contact;
-  const Vec3 g = world_.gravity;
-  const std::size_t n_particles = p.size();
-  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(n_particles);
-  std::uint64_t wall_touching = 0;
-#pragma omp parallel for schedule(static) reduction(+ : wall_touching)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    Vec3 f = p.mass[i] * g;
-    Vec3 t{};
-    for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
-      if (!pair_touching_[k]) continue;
-      f += pair_force_[k].force;
-      t += pair_force_[k].torque_i;
-    }
-    for (std::uint32_t s = list_.in_start[i]; s < list_.in_start[i + 1]; ++s) {
-      const std::uint32_t k = list_.in_pair[s];
-      if (!pair_touching_[k]) continue;
-      f -= pair_force_[k].force;
-      t += pair_force_[k].torque_j;
+      f += r.force;
+      t += r.torque_i;
+      pair_share_[k] = PartnerShare{r.force, r.torque_j};
     }
     for (std::size_t w = 0; w < world_.walls.size(); ++w) {
       const PlaneWall& wall = world_.walls[w];
       const std::size_t slot = w * n_particles + i;
-      const WallContactPoint wc = wall.contact(p.x[i], p.radius[i]);
+      const WallContactPoint wc = wall.contact(xi, ri);
       if (wc.overlap <= 0.0) {
         if (wall_touching_[slot]) {
           wall_touching_[slot] = 0;
@@ -165,26 +139,47 @@ void Solver::sum_forces(const Rolling& rolling, double dt) {
         continue;
       }
       wall_touching_[slot] = 1;
-      ContactHistory& h = wall_history_[slot];
       ++wall_touching;
       ContactFrame c;
       c.n = wc.normal;
       c.overlap = wc.overlap;
-      c.r_eff = p.radius[i];
+      c.r_eff = ri;
       c.m_eff = p.mass[i];
-      c.lever_i = p.radius[i] - 0.5 * wc.overlap;
+      c.lever_i = ri - 0.5 * wc.overlap;
       c.omega_i = p.omega[i];
       c.v_rel = p.v[i] + cross(c.omega_i, -c.lever_i * c.n) - wc.wall_velocity;
-      if constexpr (Rolling::needs_inertia) c.rolling_inertia = 1.4 * p.mass[i] * c.r_eff * c.r_eff;
-      const ContactResult r =
-          evaluate_contact(c, mt.pair(p.material[i], wall.material), opt, rolling, dt, h);
+      if constexpr (Rolling::needs_inertia) c.rolling_inertia = 1.4 * p.mass[i] * ri * ri;
+      const ContactResult r = evaluate_contact(c, mt.pair(p.material[i], wall.material), opt,
+                                               rolling, dt, wall_history_[slot]);
       f += r.force;
       t += r.torque_i;
     }
     p.force[i] = f;
     p.torque[i] = t;
   }
+  counts_.particle_particle = touching;
   counts_.particle_wall = wall_touching;
+}
+
+// Pass 2, per particle: gravity and the shares of the pairs in which it is the partner, in the
+// transposed list's order (fixed, so the sum does not depend on the thread count).
+void Solver::gather_partner_shares() {
+  Particles& p = world_.particles;
+  const Vec3 g = world_.gravity;
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    Vec3 f = p.force[i] + p.mass[i] * g;
+    Vec3 t = p.torque[i];
+    for (std::uint32_t s = list_.in_start[i]; s < list_.in_start[i + 1]; ++s) {
+      const std::uint32_t k = list_.in_pair[s];
+      if (!pair_touching_[k]) continue;
+      f -= pair_share_[k].force;
+      t += pair_share_[k].torque;
+    }
+    p.force[i] = f;
+    p.torque[i] = t;
+  }
 }
 
 }  // namespace chutewear

@@ -41,20 +41,18 @@ class Solver {
   std::uint64_t neighbor_rebuilds() const { return rebuilds_; }
 
  private:
-  /// Forces and torques of one pair entry of the neighbour list (zero when not touching).
-  struct PairForce {
-    Vec3 force;  // on i
-    Vec3 torque_i;
-    Vec3 torque_j;
+  /// What a touching pair (i, j) of the half list contributes to its partner j.
+  struct PartnerShare {
+    Vec3 force;   // on i; j receives −force
+    Vec3 torque;  // on j
   };
 
   void rebuild_neighbors();
   /// Evaluates all forces; `spring_dt` is the time over which contact springs advance.
   void compute_forces(double spring_dt);
   template <class Rolling>
-  void pair_forces(const Rolling& rolling, double spring_dt);
-  template <class Rolling>
-  void sum_forces(const Rolling& rolling, double spring_dt);
+  void own_contacts(const Rolling& rolling, double spring_dt);
+  void gather_partner_shares();
 
   World& world_;
   SolverSettings settings_;
@@ -63,11 +61,12 @@ class Solver {
   std::uint64_t rebuilds_ = 0;
   ContactCounts counts_;
   NeighborList list_;
-  // Per neighbour-list entry: whether the pair touches, its history and its forces. Forces of
-  // non-touching entries are stale and never read; histories are cleared when a contact ends.
+  // Per neighbour-list entry: whether the pair touches, its history and the partner's share.
+  // Shares of non-touching entries are stale and never read; histories are cleared when a
+  // contact ends.
   std::vector<std::uint8_t> pair_touching_;
   std::vector<ContactHistory> pair_history_;
-  std::vector<PairForce> pair_force_;
+  std::vector<PartnerShare> pair_share_;
   // Per (wall, particle), wall-major [w * n + i]: touching flag and history.
   std::vector<std::uint8_t> wall_touching_;
   std::vector<ContactHistory> wall_history_;
