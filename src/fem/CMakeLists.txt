@@ -5,11 +5,16 @@ target_sources(chutewear PRIVATE
   constraints.cpp
   element.cpp
   element_matrix.cpp
+  fem_case.cpp
+  fem_run.cpp
+  gmsh_reader.cpp
   loads.cpp
   material.cpp
   mesh.cpp
   plate_mesh.cpp
-  solver.cpp)
+  recovery.cpp
+  solver.cpp
+  surface_loads.cpp)
 
 # SuiteSparse CHOLMOD: Debian ships no CMake config for it, so find the header and library
 # directly. Without it the FEM falls back to Eigen's SimplicialLDLT.

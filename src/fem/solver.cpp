@@ -3,6 +3,7 @@
 
 #include "core/error.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
 
 #ifdef CHUTEWEAR_HAVE_CHOLMOD
@@ -10,6 +11,7 @@
 #endif
 
 #include <chrono>
+#include <numeric>
 #include <cmath>
 #include <sstream>
 
@@ -21,10 +23,11 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// A pivot ratio below this marks K_ff as singular. For a symmetric positive definite matrix each
-// pivot of L D L^T lies in [lambda_min, lambda_max], so the ratio is at least 1 / cond(K_ff); a
-// rigid-body mode leaves a pivot at round-off level (about 1e-16 of the largest). A well-posed
-// thin steel plate has cond(K_ff) of order 1e8-1e11, far from the threshold.
+// Backstop after check_rigid_motions: a pivot ratio below this marks K_ff as singular. For a
+// symmetric positive definite matrix each pivot of L D L^T lies in [lambda_min, lambda_max], so
+// the ratio is at least 1 / cond(K_ff); a zero-energy mode leaves a pivot at round-off level
+// (1e-16 to 1e-12 of the largest, growing with the size). Well-posed plates measure 1e-7 to
+// 1e-9 (summary.json reports the value).
 constexpr double kSingularPivotRatio = 1e-13;
 
 [[noreturn]] void throw_singular(double ratio, int fixed_dofs) {
@@ -33,6 +36,82 @@ constexpr double kSingularPivotRatio = 1e-13;
       << "): the supports (" << fixed_dofs
       << " fixed DOFs) do not stop every rigid-body motion or mechanism; add or extend supports";
   throw InputError(msg.str());
+}
+
+// Union-find root with path halving.
+int find_root(std::vector<int>& parent, int i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+
+// Checks, for each connected part of the mesh, that the prescribed DOFs stop all six rigid-body
+// motions: the motions u(x) = t + w x (x - c) that vanish at every prescribed DOF form the null
+// space of the n_c x 6 matrix R of those DOFs' rows, so the supports suffice exactly when
+// G = R^T R is non-singular. This finds a missing support before any factorisation and says
+// which motion is free; connected solid elements with full integration have no other
+// zero-energy modes.
+void check_rigid_motions(const Mesh& mesh, const Constraints& constraints) {
+  const int n_nodes = static_cast<int>(mesh.nodes.size());
+  std::vector<int> parent(n_nodes);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (int e = 0; e < mesh.element_count(); ++e) {
+    const auto ids = mesh.element(e);
+    for (int id : ids) parent[find_root(parent, id)] = find_root(parent, ids[0]);
+  }
+  std::vector<int> part(n_nodes);
+  std::vector<int> roots;
+  for (int n = 0; n < n_nodes; ++n) {
+    part[n] = find_root(parent, n);
+    if (part[n] == n) roots.push_back(n);
+  }
+  for (size_t p = 0; p < roots.size(); ++p) {
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+    for (int n = 0; n < n_nodes; ++n)
+      if (part[n] == roots[p]) {
+        lo = lo.cwiseMin(mesh.nodes[n]);
+        hi = hi.cwiseMax(mesh.nodes[n]);
+      }
+    const Eigen::Vector3d centre = 0.5 * (lo + hi);
+    const double size = std::max((hi - lo).norm(), 1e-300);
+    Eigen::Matrix<double, 6, 6> g = Eigen::Matrix<double, 6, 6>::Zero();
+    for (const auto& [dof, value] : constraints.values()) {
+      const int n = dof / 3, k = dof % 3;
+      if (part[n] != roots[p]) continue;
+      // Row of R: translation j moves component k by delta_jk; rotation about axis j moves it
+      // by (e_j x (x - c))_k, scaled by 1/size so both halves are dimensionless.
+      Eigen::Matrix<double, 6, 1> r = Eigen::Matrix<double, 6, 1>::Zero();
+      r(k) = 1;
+      const Eigen::Vector3d d = (mesh.nodes[n] - centre) / size;
+      for (int j = 0; j < 3; ++j) r(3 + j) = Eigen::Vector3d::Unit(j).cross(d)(k);
+      g += r * r.transpose();
+    }
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(g);
+    const double max_ev = eig.eigenvalues()(5);
+    // G is a sum of O(1) terms; a free motion leaves an eigenvalue at round-off, 1e-10 of the
+    // largest is far above that and far below any real support (a single fixed node gives ~1).
+    if (max_ev > 0 && eig.eigenvalues()(0) > 1e-10 * max_ev) continue;
+    std::ostringstream msg;
+    msg << "the supports do not stop the ";
+    if (roots.size() > 1) msg << "mesh part " << p + 1 << " of " << roots.size() << " ";
+    msg << "plate moving as a rigid body";
+    if (max_ev > 0) {
+      const Eigen::Matrix<double, 6, 1> v = eig.eigenvectors().col(0);
+      msg.precision(3);
+      if (v.tail<3>().norm() < 1e-6) {
+        const Eigen::Vector3d t = v.head<3>().normalized();
+        msg << " (free to translate along (" << t.x() << ", " << t.y() << ", " << t.z() << "))";
+      } else {
+        const Eigen::Vector3d w = v.tail<3>().normalized();
+        msg << " (free to rotate about an axis along (" << w.x() << ", " << w.y() << ", " << w.z()
+            << "))";
+      }
+    } else {
+      msg << " (no support on it)";
+    }
+    msg << ": the stiffness matrix is singular; add or extend supports (clamped, "
+           "simply_supported, fixed, bolts)";
+    throw InputError(msg.str());
+  }
 }
 
 }  // namespace
@@ -141,6 +220,8 @@ StaticSolver::StaticSolver(const Mesh& mesh, std::span<const ElasticMaterial> ma
         "no supports: with no prescribed displacement the plate is free to move as a rigid "
         "body and the stiffness matrix is singular; add a support (clamped, simply_supported, "
         "fixed or bolts)");
+
+  check_rigid_motions(mesh, constraints);
 
   // 1. Assemble K (lower triangle, all DOFs).
   auto t0 = Clock::now();

@@ -3,7 +3,8 @@
 chutewear_add_test_exe(fem_tests
   test_element.cpp
   test_plate_theory.cpp
-  test_solver.cpp)
+  test_solver.cpp
+  test_surface_loads.cpp)
 target_compile_definitions(fem_tests PRIVATE CHUTEWEAR_FEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # Benchmark driver (not a test): bench/fem/run_bench.sh runs it.

@@ -67,7 +67,7 @@ TEST_P(EveryElement, ReproducesConstantStrainExactly) {
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> jitter(-1.0, 1.0);
   const Eigen::Vector3d h(0.1, 0.2 / 3, 0.01);
-  auto nudge = [&](double amount) {
+  auto nudge = [&](double amount) -> Eigen::Vector3d {
     return Eigen::Vector3d(jitter(rng) * h.x(), jitter(rng) * h.y(), jitter(rng) * h.z()) * amount;
   };
   const auto natural = node_natural_coordinates(type);

@@ -4,6 +4,7 @@
 #include "fem/loads.hpp"
 #include "fem/plate_mesh.hpp"
 #include "fem/solver.hpp"
+#include "fem/surface_loads.hpp"
 
 #include <gtest/gtest.h>
 
@@ -71,6 +72,81 @@ TEST(PlateTheory, ClampedUniformPressureMatchesKirchhoff) {
     const double alpha = plate_alpha(c, 20, 2);
     EXPECT_NEAR(alpha / c.alpha, 1.0, 0.02) << "b/a = " << c.b / c.a << " alpha = " << alpha;
   }
+}
+
+}  // namespace
+}  // namespace chutewear::fem
+
+namespace chutewear::fem {
+namespace {
+
+// Tip deflection of a cantilever (clamped at x = 0: every node of the end face fixed) under a
+// transverse tip force P spread uniformly over the free end face.
+double cantilever_tip(double length, double width, double height, int nx, int ny, int nz, double p) {
+  PlateSpec spec;
+  spec.length = length;
+  spec.width = width;
+  spec.elements_x = nx;
+  spec.elements_y = ny;
+  spec.layers = {{height, nz, 0}};
+  const Mesh mesh = generate_plate_mesh(spec);
+  Constraints bc;
+  bc.fix(mesh.node_sets.at("x_min"));
+  const std::vector<ElasticMaterial> materials = {kSteel};
+  StaticSolver solver(mesh, materials, bc);
+  // The end face as two triangles carrying P/2 each: a uniform shear traction.
+  SurfaceTriangleLoads tip;
+  const Eigen::Vector3d a(length, 0, 0), b(length, width, 0), c(length, width, height),
+      d(length, 0, height);
+  tip.triangles = {{a, b, c}, {a, c, d}};
+  tip.force = {Eigen::Vector3d(0, 0, -p / 2), Eigen::Vector3d(0, 0, -p / 2)};
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(3 * static_cast<Eigen::Index>(mesh.nodes.size()));
+  add_triangle_loads(mesh, mesh.face_sets.at("x_max"), tip, f);
+  const Eigen::VectorXd u = solver.solve(f);
+  // Mean deflection of the end face nodes (the beam-theory tip deflection of the axis).
+  double sum = 0;
+  const auto& end = mesh.node_sets.at("x_max");
+  for (int n : end) sum += u(3 * n + 2);
+  return -sum / static_cast<double>(end.size());
+}
+
+// Euler-Bernoulli tip deflection P L^3 / (3 E I) plus Timoshenko's shear term P L / (kappa G A),
+// kappa = 5/6 (PHYSICS.md C7).
+double beam_tip(double length, double width, double height, double p, bool with_shear) {
+  const double e = kSteel.youngs_modulus, g = shear_modulus(kSteel);
+  const double i = width * height * height * height / 12, area = width * height;
+  return p * length * length * length / (3 * e * i) +
+         (with_shear ? p * length / (5.0 / 6.0 * g * area) : 0.0);
+}
+
+TEST(BeamTheory, SlenderCantileverStripMatchesEulerBernoulli) {
+  // 10 mm strip, L/h = 100: shear adds 0.03 %, so this checks bending alone. The 1 % tolerance
+  // covers the 3-D clamp (it also stops the Poisson contraction at the root, a local stiffening
+  // of order (h/L) nu^2) and the mesh error, measured at 0.1 %.
+  const double tip = cantilever_tip(1.0, 0.05, 0.01, 40, 2, 2, 10.0);
+  EXPECT_NEAR(tip / beam_tip(1.0, 0.05, 0.01, 10.0, true), 1.0, 0.01);
+}
+
+TEST(BeamTheory, ModeratelySlenderCantileverMatchesTimoshenko) {
+  // L/h = 20, a 10 mm x 10 mm bar: the shear term is 0.2 % of the deflection. A square section
+  // keeps the built-in root's restraint of Poisson contraction (of order nu^2 b/L) small; 1 %
+  // covers it and the mesh error.
+  const double tip = cantilever_tip(0.2, 0.01, 0.01, 20, 2, 2, 10.0);
+  EXPECT_NEAR(tip / beam_tip(0.2, 0.01, 0.01, 10.0, true), 1.0, 0.01);
+}
+
+TEST(BeamTheory, StockyCantileverShowsShearDeformation) {
+  // L/h = 5: Timoshenko's shear term is 3.1 % of the bending deflection. The solid captures
+  // shear deformation (it is above Euler-Bernoulli by more than half that term) but stays
+  // below the Timoshenko value: the fully built-in 3-D root stops the section from warping,
+  // which Timoshenko's kappa = 5/6 assumes free, and the 2-D elasticity solution
+  // (Timoshenko & Goodier, Theory of Elasticity, section 21) shows the shear term depends on
+  // the root condition by a factor of that size.
+  const double tip = cantilever_tip(0.5, 0.1, 0.1, 20, 4, 4, 1000.0);
+  const double eb = beam_tip(0.5, 0.1, 0.1, 1000.0, false);
+  const double timoshenko = beam_tip(0.5, 0.1, 0.1, 1000.0, true);
+  EXPECT_GT(tip, eb + 0.4 * (timoshenko - eb));
+  EXPECT_LT(tip, timoshenko);
 }
 
 }  // namespace
