@@ -40,8 +40,7 @@ inline World impact_world(Partner partner, const Material& m0, double r0, const 
   } else {
     // Split v so that the total momentum is zero (any split gives the same relative motion).
     const double ma = sphere_mass(m0.density, r0), mb = sphere_mass(m1.density, r1);
-    w.particles.add(ParticleSpec{{-r0, 0, 0}, {v * mb / (ma + mb), 0, 0}, {}, r0, a},
-                    m0.density);
+    w.particles.add(ParticleSpec{{-r0, 0, 0}, {v * mb / (ma + mb), 0, 0}, {}, r0, a}, m0.density);
     w.particles.add(ParticleSpec{{r1 + gap, 0, 0}, {-v * ma / (ma + mb), 0, 0}, {}, r1, b},
                     m1.density);
   }

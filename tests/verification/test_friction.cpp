@@ -68,6 +68,54 @@ TEST(Friction, SlidingSphereEndsRollingAtFiveSevenths) {
   EXPECT_LT(std::abs(slip(s)), 1e-3 * v0);
 }
 
+// The Coulomb law bounds the whole tangential force, |Ft| ≤ μs|Fn| (PHYSICS.md A4, EDEM: "The
+// tangential force is limited by the Coulomb friction μsFn"), damping included. Returns the
+// largest |Ft| / (μ|Fn|) of particle 0 on the floor z = 0 over the run, from the force of every
+// evaluation, the one in the Solver's constructor included (contact force = total − weight).
+double worst_coulomb_ratio(World& w, double mu, double dt, double duration) {
+  Solver solver(w, SolverSettings{dt, 0.001});
+  const Particles& p = w.particles;
+  double worst = 0.0;
+  for (;;) {
+    const Vec3 contact = p.force[0] - p.mass[0] * w.gravity;
+    if (contact.z != 0.0)
+      worst = std::max(worst, std::hypot(contact.x, contact.y) / (mu * std::abs(contact.z)));
+    if (solver.time() >= duration - 0.5 * dt) return worst;
+    solver.step();
+  }
+}
+
+// Exactly at the limit while sliding; 1e-9 only absorbs rounding.
+constexpr double kCoulombSlack = 1e-9;
+
+// The thrown sphere of test 3: at t = 0 its spring is still zero but it slides at v0.
+TEST(Friction, TangentialForceNeverExceedsCoulombLimitWhenThrown) {
+  const ScopedThreads one_thread(1);
+  constexpr double mu = 0.3;
+  SphereOnFloor s = sphere_on_floor(Interaction{kRestitution, mu, 0.0}, NoRolling{},
+                                    {0, 0, -kGravity}, {1.0, 0, 0}, {});
+  const double worst = worst_coulomb_ratio(s.world, mu, kDt, 0.05);
+  record("worst_ratio_to_coulomb_limit", worst);
+  EXPECT_LE(worst, 1.0 + kCoulombSlack);
+}
+
+// A damped oblique impact (e = 0.5, 45°): at the first contact steps the spring has only
+// stretched by vt·dt while the dashpot already acts on the full vt.
+TEST(Friction, TangentialForceNeverExceedsCoulombLimitInObliqueImpact) {
+  const ScopedThreads one_thread(1);
+  constexpr double mu = 0.3, v = 1.0, radius = 0.005;
+  const Material steel{"steel", 7800.0, 2.1e11, 0.3};
+  const double t_contact =
+      hertz_impact(sphere_mass(steel.density, radius), radius, e_star(steel, steel), v).duration;
+  const double dt = t_contact / 200.0;
+  World w = impact_world(Partner::plane, steel, radius, steel, 0.0,
+                         Interaction{kRestitution, mu, 0.0}, v, 3.0 * v * dt);
+  w.particles.v[0].x = v;
+  const double worst = worst_coulomb_ratio(w, mu, dt, 2.0 * t_contact);
+  record("worst_ratio_to_coulomb_limit", worst);
+  EXPECT_LE(worst, 1.0 + kCoulombSlack);
+}
+
 // Test 4: a sphere released from rest on an incline of angle θ (gravity tilted by θ about y,
 // the floor stays z = 0). It rolls without slipping at a = 5/7 g sinθ if μ ≥ 2/7 tanθ, else it
 // slides at a = g (sinθ − μ cosθ) (rigid-body mechanics with the Coulomb law of PHYSICS.md A4).
@@ -129,8 +177,8 @@ TEST(Friction, SpinningSphereImpactSlidesWithImpulseRatioMu) {
   const double inertia = 0.4 * mass * radius * radius;
   const double dt =
       hertz_impact(0.5 * mass, 0.5 * radius, e_star(steel, steel), vn).duration / 1000.0;
-  World w = impact_world(Partner::sphere, steel, radius, steel, radius,
-                         Interaction{1.0, mu, 0.0}, vn, 3.0 * vn * dt);
+  World w = impact_world(Partner::sphere, steel, radius, steel, radius, Interaction{1.0, mu, 0.0},
+                         vn, 3.0 * vn * dt);
   w.particles.omega[0] = {0, 0, omega0};
   const ImpactRecord r = run_impact(Partner::sphere, w, dt, 2000);
   ASSERT_TRUE(r.completed);

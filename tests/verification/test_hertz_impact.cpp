@@ -25,9 +25,9 @@ void expect_hertz(Partner partner, const Material& m0, double r0, const Material
   const double mass0 = sphere_mass(m0.density, r0);
   // PHYSICS.md A1: particle–wall contacts use R* = R and m* = m of the particle, but E* of
   // both the particle and the wall material.
-  const double m_eff =
-      partner == Partner::plane ? mass0 : mass0 * sphere_mass(m1.density, r1) /
-                                              (mass0 + sphere_mass(m1.density, r1));
+  const double m_eff = partner == Partner::plane ? mass0
+                                                 : mass0 * sphere_mass(m1.density, r1) /
+                                                       (mass0 + sphere_mass(m1.density, r1));
   const double r_eff = partner == Partner::plane ? r0 : r0 * r1 / (r0 + r1);
   const HertzImpact theory = hertz_impact(m_eff, r_eff, e_star(m0, m1), v);
   const double dt = theory.duration / kStepsPerContact;

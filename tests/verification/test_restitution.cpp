@@ -48,10 +48,10 @@ double restitution(Partner partner, double e, double v, bool clamp) {
   const double m_eff = partner == Partner::plane ? m0 : m0 * m1 / (m0 + m1);
   const double r_eff =
       partner == Partner::plane ? kRadius : kRadius * kSmallRadius / (kRadius + kSmallRadius);
-  const double dt = hertz_impact(m_eff, r_eff, e_star(kAlOxide, other), v).duration /
-                    kStepsPerContact;
-  World w = impact_world(partner, kAlOxide, kRadius, other, kSmallRadius,
-                         Interaction{e, 0.0, 0.0}, v, 3.0 * v * dt);
+  const double dt =
+      hertz_impact(m_eff, r_eff, e_star(kAlOxide, other), v).duration / kStepsPerContact;
+  World w = impact_world(partner, kAlOxide, kRadius, other, kSmallRadius, Interaction{e, 0.0, 0.0},
+                         v, 3.0 * v * dt);
   w.contact.clamp_tension = clamp;
   const ImpactRecord r = run_impact(partner, w, dt, 4 * kStepsPerContact);
   EXPECT_TRUE(r.completed);
@@ -100,9 +100,13 @@ TEST(Restitution, SphereOnSphereReproducesInputWithTension) {
   expect_input_restitution(Partner::sphere);
 }
 
-TEST(Restitution, SphereOnPlaneClampedIsHigher) { expect_clamped_restitution(Partner::plane); }
+TEST(Restitution, SphereOnPlaneClampedIsHigher) {
+  expect_clamped_restitution(Partner::plane);
+}
 
-TEST(Restitution, SphereOnSphereClampedIsHigher) { expect_clamped_restitution(Partner::sphere); }
+TEST(Restitution, SphereOnSphereClampedIsHigher) {
+  expect_clamped_restitution(Partner::sphere);
+}
 
 }  // namespace
 }  // namespace chutewear::verification

@@ -26,8 +26,8 @@ constexpr double kDecelerationTolerance = 5e-3;
 
 // A sphere rolling without slip along +x (ωy = v0 / ℓ) under rolling model `rolling`.
 SphereOnFloor rolling_sphere(const RollingModel& rolling) {
-  SphereOnFloor s = sphere_on_floor(Interaction{0.5, kMuS, kMuR}, rolling, {0, 0, -kGravity},
-                                    {kV0, 0, 0}, {});
+  SphereOnFloor s =
+      sphere_on_floor(Interaction{0.5, kMuS, kMuR}, rolling, {0, 0, -kGravity}, {kV0, 0, 0}, {});
   s.world.particles.omega[0] = {0, kV0 / s.lever(), 0};
   return s;
 }

@@ -28,11 +28,10 @@ State run(int threads) {
   w.materials.set_interaction(ball, ball, Interaction{0.5, 0.5, 0.05});
   w.materials.set_interaction(ball, box, Interaction{0.4, 0.4, 0.08});
   w.rolling = ConstantTorqueRolling{};
-  w.walls = {PlaneWall{"floor", {0, 0, 0}, {0, 0, 1}, box},
-             PlaneWall{"x0", {0, 0, 0}, {1, 0, 0}, box},
-             PlaneWall{"x1", {0.04, 0, 0}, {-1, 0, 0}, box},
-             PlaneWall{"y0", {0, 0, 0}, {0, 1, 0}, box},
-             PlaneWall{"y1", {0, 0.04, 0}, {0, -1, 0}, box}};
+  w.walls = {
+      PlaneWall{"floor", {0, 0, 0}, {0, 0, 1}, box}, PlaneWall{"x0", {0, 0, 0}, {1, 0, 0}, box},
+      PlaneWall{"x1", {0.04, 0, 0}, {-1, 0, 0}, box}, PlaneWall{"y0", {0, 0, 0}, {0, 1, 0}, box},
+      PlaneWall{"y1", {0, 0.04, 0}, {0, -1, 0}, box}};
   RandomFill fill;
   fill.box = {{0.003, 0.003, 0.003}, {0.037, 0.037, 0.05}};
   fill.radius_min = 0.0015;

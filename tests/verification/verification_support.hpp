@@ -78,19 +78,23 @@ inline double rel_error(double measured, double expected) {
 /// 10–20 µs resolves the contact oscillations, stiff enough that the static overlap under the
 /// sphere's weight is δ/R ≈ 4·10⁻⁴, so the contact lever R − δ/2 the engine uses differs from
 /// R by a negligible 2·10⁻⁴.
-inline Material soft_solid() { return {"soft_solid", 2500.0, 1.0e8, 0.3}; }
+inline Material soft_solid() {
+  return {"soft_solid", 2500.0, 1.0e8, 0.3};
+}
 /// The floor of those tests: a different material, so E* and G* really mix two of them.
-inline Material soft_liner() { return {"soft_liner", 1200.0, 2.0e8, 0.25}; }
+inline Material soft_liner() {
+  return {"soft_liner", 1200.0, 2.0e8, 0.25};
+}
 
 /// One sphere sitting on the floor z = 0 (normal +z) at the Hertz overlap of the normal
 /// component of its weight, so it starts in normal equilibrium.
 struct SphereOnFloor {
   World world;
-  double radius = 0.005;    ///< m
-  double mass = 0.0;        ///< kg
-  double e_eff = 0.0;       ///< E* sphere–floor [Pa]
-  double g_eff = 0.0;       ///< G* sphere–floor [Pa]
-  double overlap = 0.0;     ///< static overlap [m]
+  double radius = 0.005;  ///< m
+  double mass = 0.0;      ///< kg
+  double e_eff = 0.0;     ///< E* sphere–floor [Pa]
+  double g_eff = 0.0;     ///< G* sphere–floor [Pa]
+  double overlap = 0.0;   ///< static overlap [m]
   /// Contact lever R − δ/2 (PHYSICS.md A4 step 4) [m].
   double lever() const { return radius - 0.5 * overlap; }
 };
