@@ -33,19 +33,19 @@ State run(int threads) {
       PlaneWall{"x1", {0.04, 0, 0}, {-1, 0, 0}, box}, PlaneWall{"y0", {0, 0, 0}, {0, 1, 0}, box},
       PlaneWall{"y1", {0, 0.04, 0}, {0, -1, 0}, box}};
   RandomFill fill;
-  fill.box = {{0.003, 0.003, 0.003}, {0.037, 0.037, 0.05}};
+  fill.box = {{0.003, 0.003, 0.003}, {0.037, 0.037, 0.04}};
   fill.radius_min = 0.0015;
   fill.radius_max = 0.0025;
   fill.count = 300;
   fill.seed = 7;
-  fill.velocity = {0.1, -0.05, -0.5};
+  fill.velocity = {0.1, -0.05, -1.0};
   fill.material = ball;
   for (const ParticleSpec& sp : generate(fill)) w.particles.add(sp, solid.density);
 
-  // 5 µs is ~25 steps per contact of the smallest spheres at 1 m/s; 12000 steps (60 ms) let most
-  // spheres land on the floor and on each other.
+  // 5 µs is ~25 steps per contact of the smallest spheres at 1 m/s; in 8000 steps (40 ms) even
+  // the top spheres (thrown down at 1 m/s from 4 cm) land on the floor and on each other.
   Solver solver(w, SolverSettings{5e-6, 5e-4});
-  for (int k = 0; k < 12000; ++k) solver.step();
+  for (int k = 0; k < 8000; ++k) solver.step();
   const ContactCounts& c = solver.contact_counts();
   return {w.particles.x, w.particles.v, w.particles.omega, c.particle_particle + c.particle_wall,
           solver.neighbor_rebuilds()};
