@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   run_cmd->add_flag("--quiet,-q", run.quiet, "no progress display");
+  run_cmd->add_flag("--resume", run.resume,
+                    "continue a stopped run from the checkpoint in its output folder");
 
   std::string check_path;
   CLI::App* check_cmd = cli.add_subcommand("check", "Validate a case file without running it");

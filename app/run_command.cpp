@@ -53,6 +53,7 @@ int run_command(const RunArgs& args) {
   options.out_dir = out_dir;
   options.threads = args.threads;
   options.stop = &g_stop_requested;
+  options.resume = args.resume;
   const bool tty = isatty(STDERR_FILENO) != 0;
   if (!args.quiet) {
     std::fprintf(stderr, "chutewear: %s, %zu particles, %d thread(s) -> %s\n",
@@ -80,6 +81,9 @@ int run_command(const RunArgs& args) {
                  summary["wall_time"]["value"].get<double>(),
                  summary["particle_steps_per_second"].get<double>(), out_dir.c_str());
   }
+  if (interrupted)
+    std::fprintf(stderr, "resume with: chutewear run %s --out %s --resume\n",
+                 args.case_path.c_str(), out_dir.c_str());
   return interrupted ? 130 : 0;
 }
 

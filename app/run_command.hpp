@@ -12,6 +12,7 @@ struct RunArgs {
   std::string out_dir;  ///< empty: results/<case name>
   int threads = 1;
   bool quiet = false;
+  bool resume = false;  ///< continue from the checkpoint in the output folder
 };
 
 /// Validates, runs and writes the results; returns the exit code (0, or 130 if interrupted).

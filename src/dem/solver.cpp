@@ -3,15 +3,31 @@
 
 #include <cstddef>
 
+#include "core/error.hpp"
+
 namespace chutewear {
 
 Solver::Solver(World& world, SolverSettings settings) : world_(world), settings_(settings) {
-  wall_history_.assign(world_.walls.size() * world_.particles.size(), ContactHistory{});
-  wall_touching_.assign(wall_history_.size(), 0);
+  state_.wall_history.assign(world_.walls.size() * world_.particles.size(), ContactHistory{});
+  state_.wall_touching.assign(state_.wall_history.size(), 0);
   rebuild_neighbors();
   // The initial forces must not advance the springs: the first step's evaluation adds the
   // tangential displacement of that step, and no time has passed yet.
   compute_forces(0.0);
+}
+
+Solver::Solver(World& world, SolverSettings settings, SolverState state,
+               const std::vector<Vec3>& neighbor_positions)
+    : world_(world), settings_(settings), state_(std::move(state)) {
+  const Particles& p = world_.particles;
+  if (neighbor_positions.size() != p.size())
+    throw RunError("checkpoint: neighbour positions do not match the particle count");
+  build_neighbor_list(neighbor_positions, p.radius, settings_.skin, list_);
+  const std::size_t pairs = list_.pair_count(), walls = world_.walls.size() * p.size();
+  if (state_.pair_touching.size() != pairs || state_.pair_history.size() != pairs ||
+      state_.pair_share.size() != pairs || state_.wall_touching.size() != walls ||
+      state_.wall_history.size() != walls)
+    throw RunError("checkpoint: contact state does not match the neighbour list or the walls");
 }
 
 void Solver::rebuild_neighbors() {
@@ -31,17 +47,17 @@ void Solver::rebuild_neighbors() {
       for (std::uint32_t b = fresh.row_start[i]; b < fresh.row_start[i + 1]; ++b) {
         while (a < a_end && list_.partner[a] < fresh.partner[b]) ++a;
         if (a < a_end && list_.partner[a] == fresh.partner[b]) {
-          history[b] = pair_history_[a];
-          touching[b] = pair_touching_[a];
+          history[b] = state_.pair_history[a];
+          touching[b] = state_.pair_touching[a];
         }
       }
     }
   }
   list_ = std::move(fresh);
-  pair_history_ = std::move(history);
-  pair_touching_ = std::move(touching);
-  pair_share_.resize(list_.pair_count());
-  ++rebuilds_;
+  state_.pair_history = std::move(history);
+  state_.pair_touching = std::move(touching);
+  state_.pair_share.resize(list_.pair_count());
+  ++state_.rebuilds;
 }
 
 void Solver::step() {
@@ -62,8 +78,8 @@ void Solver::step() {
     p.v[i] += (half_dt * p.inv_mass[i]) * p.force[i];
     p.omega[i] += (half_dt * p.inv_inertia[i]) * p.torque[i];
   }
-  time_ += dt;
-  ++steps_;
+  state_.time += dt;
+  ++state_.steps;
 }
 
 void Solver::compute_forces(double spring_dt) {
@@ -95,13 +111,13 @@ void Solver::own_contacts(const Rolling& rolling, double dt) {
       const double rj = p.radius[j];
       const double r_sum = ri + rj;
       if (dist2 >= r_sum * r_sum) {
-        if (pair_touching_[k]) {
-          pair_touching_[k] = 0;
-          pair_history_[k] = ContactHistory{};
+        if (state_.pair_touching[k]) {
+          state_.pair_touching[k] = 0;
+          state_.pair_history[k] = ContactHistory{};
         }
         continue;
       }
-      pair_touching_[k] = 1;
+      state_.pair_touching[k] = 1;
       ++touching;
       const double dist = std::sqrt(dist2);
       ContactFrame c;
@@ -122,23 +138,23 @@ void Solver::own_contacts(const Rolling& rolling, double dt) {
         c.rolling_inertia = 1.4 * ai * aj / (ai + aj);
       }
       const ContactResult r = evaluate_contact(c, mt.pair(p.material[i], p.material[j]), opt,
-                                               rolling, dt, pair_history_[k]);
+                                               rolling, dt, state_.pair_history[k]);
       f += r.force;
       t += r.torque_i;
-      pair_share_[k] = PartnerShare{r.force, r.torque_j};
+      state_.pair_share[k] = PartnerShare{r.force, r.torque_j};
     }
     for (std::size_t w = 0; w < world_.walls.size(); ++w) {
       const PlaneWall& wall = world_.walls[w];
       const std::size_t slot = w * n_particles + i;
       const WallContactPoint wc = wall.contact(xi, ri);
       if (wc.overlap <= 0.0) {
-        if (wall_touching_[slot]) {
-          wall_touching_[slot] = 0;
-          wall_history_[slot] = ContactHistory{};
+        if (state_.wall_touching[slot]) {
+          state_.wall_touching[slot] = 0;
+          state_.wall_history[slot] = ContactHistory{};
         }
         continue;
       }
-      wall_touching_[slot] = 1;
+      state_.wall_touching[slot] = 1;
       ++wall_touching;
       ContactFrame c;
       c.n = wc.normal;
@@ -150,15 +166,15 @@ void Solver::own_contacts(const Rolling& rolling, double dt) {
       c.v_rel = p.v[i] + cross(c.omega_i, -c.lever_i * c.n) - wc.wall_velocity;
       if constexpr (Rolling::needs_inertia) c.rolling_inertia = 1.4 * p.mass[i] * ri * ri;
       const ContactResult r = evaluate_contact(c, mt.pair(p.material[i], wall.material), opt,
-                                               rolling, dt, wall_history_[slot]);
+                                               rolling, dt, state_.wall_history[slot]);
       f += r.force;
       t += r.torque_i;
     }
     p.force[i] = f;
     p.torque[i] = t;
   }
-  counts_.particle_particle = touching;
-  counts_.particle_wall = wall_touching;
+  state_.counts.particle_particle = touching;
+  state_.counts.particle_wall = wall_touching;
 }
 
 // Pass 2, per particle: gravity and the shares of the pairs in which it is the partner, in the
@@ -173,9 +189,9 @@ void Solver::gather_partner_shares() {
     Vec3 t = p.torque[i];
     for (std::uint32_t s = list_.in_start[i]; s < list_.in_start[i + 1]; ++s) {
       const std::uint32_t k = list_.in_pair[s];
-      if (!pair_touching_[k]) continue;
-      f -= pair_share_[k].force;
-      t += pair_share_[k].torque;
+      if (!state_.pair_touching[k]) continue;
+      f -= state_.pair_share[k].force;
+      t += state_.pair_share[k].torque;
     }
     p.force[i] = f;
     p.torque[i] = t;

@@ -17,6 +17,7 @@ namespace chutewear {
 struct OutputSettings {
   double frame_interval = 0.0;       ///< s between particle VTK frames
   double timeseries_interval = 0.0;  ///< s between timeseries.csv rows
+  double checkpoint_interval = 0.0;  ///< s between checkpoints (the resumable state)
   bool write_vtk = true;
   std::vector<ParticleId> trace_ids;  ///< particles whose state goes to trace.csv
   std::uint64_t trace_every_steps = 1;
@@ -33,6 +34,7 @@ struct TimeStepSpec {
 struct Case {
   std::string file;  ///< the case file as given
   std::string name;  ///< used for the default output folder results/<name>
+  std::uint64_t fingerprint = 0;  ///< hash of the case text; a checkpoint belongs to one case
   World world;
   TimeStepSpec time_step;
   double skin = 0.0;      ///< neighbour-list skin [m]

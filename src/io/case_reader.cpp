@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "dem/fill.hpp"
 #include "io/case.hpp"
+#include "io/checkpoint.hpp"
 #include "io/yaml_reader.hpp"
 
 namespace chutewear {
@@ -359,10 +360,11 @@ void read_outputs(const YamlNode& root, Case& c) {
   OutputSettings& o = c.outputs;
   o.frame_interval = c.end_time / 50.0;
   if (const auto out = root.find("outputs")) {
-    out->allow_only({"every", "timeseries_every", "vtk", "trace"});
+    out->allow_only({"every", "timeseries_every", "checkpoint_every", "vtk", "trace"});
     if (const auto e = out->find("every")) o.frame_interval = positive(*e);
     if (const auto v = out->find("vtk")) o.write_vtk = v->boolean();
     if (const auto ts = out->find("timeseries_every")) o.timeseries_interval = positive(*ts);
+    if (const auto ck = out->find("checkpoint_every")) o.checkpoint_interval = positive(*ck);
     if (const auto tr = out->find("trace")) {
       tr->allow_only({"ids", "every_steps"});
       for (const YamlNode& id : (*tr)["ids"].elements()) {
@@ -379,8 +381,10 @@ void read_outputs(const YamlNode& root, Case& c) {
     }
   }
   if (o.timeseries_interval == 0.0) o.timeseries_interval = o.frame_interval;
+  if (o.checkpoint_interval == 0.0) o.checkpoint_interval = o.frame_interval;
   c.echo["outputs"] = {{"every", with_unit(o.frame_interval, "s")},
                        {"timeseries_every", with_unit(o.timeseries_interval, "s")},
+                       {"checkpoint_every", with_unit(o.checkpoint_interval, "s")},
                        {"vtk", o.write_vtk},
                        {"trace_ids", o.trace_ids.size()}};
 }
@@ -411,12 +415,12 @@ Case parse(const YamlNode& root, const std::string& file) {
 
 }  // namespace
 
-Case read_case(const std::string& path) {
-  return parse(YamlNode::load_file(path), path);
-}
+Case read_case(const std::string& path) { return read_case_text(read_text_file(path), path); }
 
 Case read_case_text(const std::string& text, const std::string& file) {
-  return parse(YamlNode::load_string(text, file), file);
+  Case c = parse(YamlNode::load_string(text, file), file);
+  c.fingerprint = fingerprint(text);
+  return c;
 }
 
 }  // namespace chutewear

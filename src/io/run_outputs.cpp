@@ -22,28 +22,90 @@ StateTotals compute_totals(const World& world) {
   return t;
 }
 
+namespace {
+
+const char* kTimeseriesHeader =
+    "time,step,particles,kinetic_energy_translational,kinetic_energy_rotational,"
+    "potential_energy,contacts_particle_particle,contacts_particle_wall,max_speed,"
+    "neighbor_rebuilds\n";
+const char* kTraceHeader = "time,step,id,x,y,z,vx,vy,vz,wx,wy,wz,fx,fy,fz,tx,ty,tz\n";
+
+void open_or_throw(std::ofstream& f, const std::string& path, std::ios::openmode mode) {
+  f.open(path, mode);
+  if (!f) throw RunError(path + ": cannot open for writing");
+}
+
+// Keeps the header and the rows whose second column (the step) is at most `last_step`.
+void truncate_csv_after(const std::string& path, std::uint64_t last_step) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": missing; cannot resume this run");
+  std::string header, line, kept;
+  std::getline(in, header);
+  kept = header + "\n";
+  while (std::getline(in, line)) {
+    const auto comma = line.find(',');
+    if (comma == std::string::npos) break;  // a torn last line
+    const std::uint64_t step = std::strtoull(line.c_str() + comma + 1, nullptr, 10);
+    if (step > last_step) break;
+    kept += line + "\n";
+  }
+  in.close();
+  write_file_atomically(path, kept);
+}
+
+}  // namespace
+
+std::string checkpoint_path(const std::string& dir) { return dir + "/checkpoint.bin"; }
+
+void RunOutputs::find_trace_slots() {
+  const Particles& p = case_.world.particles;
+  for (ParticleId id : case_.outputs.trace_ids) {
+    const auto it = std::find(p.id.begin(), p.id.end(), id);
+    trace_slots_.push_back(static_cast<std::size_t>(it - p.id.begin()));
+  }
+}
+
 RunOutputs::RunOutputs(const std::string& dir, const Case& c)
     : dir_(dir), case_(c), pvd_(dir + "/particles.pvd") {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw RunError(dir + ": cannot create the output folder: " + ec.message());
-  timeseries_.open(dir + "/timeseries.csv");
-  if (!timeseries_) throw RunError(dir + "/timeseries.csv: cannot open for writing");
-  timeseries_ << "time,step,particles,kinetic_energy_translational,kinetic_energy_rotational,"
-                 "potential_energy,contacts_particle_particle,contacts_particle_wall,"
-                 "max_speed,neighbor_rebuilds\n";
-  timeseries_ << std::setprecision(10);
-  const Particles& p = c.world.particles;
-  for (ParticleId id : c.outputs.trace_ids) {
-    const auto it = std::find(p.id.begin(), p.id.end(), id);
-    trace_slots_.push_back(static_cast<std::size_t>(it - p.id.begin()));
-  }
+  std::filesystem::remove(checkpoint_path(dir), ec);  // a stale one must not be resumed
+  open_or_throw(timeseries_, dir + "/timeseries.csv", std::ios::trunc);
+  timeseries_ << kTimeseriesHeader << std::setprecision(10);
+  find_trace_slots();
   if (!trace_slots_.empty()) {
-    trace_.open(dir + "/trace.csv");
-    if (!trace_) throw RunError(dir + "/trace.csv: cannot open for writing");
-    trace_ << "time,step,id,x,y,z,vx,vy,vz,wx,wy,wz,fx,fy,fz,tx,ty,tz\n";
+    open_or_throw(trace_, dir + "/trace.csv", std::ios::trunc);
+    trace_ << kTraceHeader << std::setprecision(12);
+  }
+}
+
+RunOutputs::RunOutputs(const std::string& dir, const Case& c, const Checkpoint& resume)
+    : dir_(dir), case_(c), pvd_(dir + "/particles.pvd", resume.pvd_frames),
+      frame_(resume.pvd_frames.size()) {
+  truncate_csv_after(dir + "/timeseries.csv", resume.solver.steps);
+  open_or_throw(timeseries_, dir + "/timeseries.csv", std::ios::app);
+  timeseries_ << std::setprecision(10);
+  find_trace_slots();
+  if (!trace_slots_.empty()) {
+    truncate_csv_after(dir + "/trace.csv", resume.solver.steps);
+    open_or_throw(trace_, dir + "/trace.csv", std::ios::app);
     trace_ << std::setprecision(12);
   }
+}
+
+void RunOutputs::write_checkpoint(const Solver& solver, const World& world,
+                                  std::uint64_t frames_written, std::uint64_t rows_written) {
+  Checkpoint ck;
+  ck.case_fingerprint = case_.fingerprint;
+  ck.dt = solver.settings().dt;
+  ck.particles = world.particles;
+  ck.solver = solver.state();
+  ck.neighbor_positions = solver.neighbor_positions();
+  ck.frames_written = frames_written;
+  ck.rows_written = rows_written;
+  ck.pvd_frames = pvd_.frames();
+  chutewear::write_checkpoint(checkpoint_path(dir_), ck);
 }
 
 void RunOutputs::write_frame(const Solver& solver, const World& world) {

@@ -11,6 +11,7 @@
 
 #include "dem/solver.hpp"
 #include "io/case.hpp"
+#include "io/checkpoint.hpp"
 #include "io/vtk_writer.hpp"
 
 namespace chutewear {
@@ -31,6 +32,9 @@ class RunOutputs {
  public:
   /// Creates `dir` (and parents) and opens the CSV files, writing their headers.
   RunOutputs(const std::string& dir, const Case& c);
+  /// Continues the outputs of a stopped run from its checkpoint: CSV rows written after the
+  /// checkpoint are dropped, the .pvd listing and frame numbering are restored.
+  RunOutputs(const std::string& dir, const Case& c, const Checkpoint& resume);
 
   /// Appends particles_NNNNN.vtp and lists it in particles.pvd.
   void write_frame(const Solver& solver, const World& world);
@@ -41,6 +45,10 @@ class RunOutputs {
   void flush();
   /// Writes summary.json atomically.
   void write_summary(const nlohmann::json& summary);
+  /// Writes checkpoint.bin atomically; `frames_written`/`rows_written` are the schedule's
+  /// counters, stored so a resumed run keeps the same output times.
+  void write_checkpoint(const Solver& solver, const World& world, std::uint64_t frames_written,
+                        std::uint64_t rows_written);
 
   const std::string& dir() const { return dir_; }
 
@@ -52,6 +60,11 @@ class RunOutputs {
   std::ofstream timeseries_;
   std::ofstream trace_;
   std::vector<std::size_t> trace_slots_;  // storage index of each traced id
+
+  void find_trace_slots();
 };
+
+/// Path of the checkpoint in an output folder.
+std::string checkpoint_path(const std::string& dir);
 
 }  // namespace chutewear

@@ -18,13 +18,17 @@ void write_particles_vtp(const std::string& path, const Particles& particles);
 /// A ParaView collection (.pvd): one entry per frame, (time [s], file name relative to the .pvd).
 class PvdSeries {
  public:
-  explicit PvdSeries(std::string path) : path_(std::move(path)) {}
+  using Frames = std::vector<std::pair<double, std::string>>;
+  /// A series at `path`, continuing from `frames` (empty for a new run).
+  explicit PvdSeries(std::string path, Frames frames = {})
+      : path_(std::move(path)), frames_(std::move(frames)) {}
   /// Adds a frame and rewrites the .pvd atomically, so it is valid after every frame.
   void add(double time, const std::string& file);
+  const Frames& frames() const { return frames_; }
 
  private:
   std::string path_;
-  std::vector<std::pair<double, std::string>> frames_;
+  Frames frames_;
 };
 
 /// Writes `text` to `path` through a temporary file and a rename (atomic on POSIX).

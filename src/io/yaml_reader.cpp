@@ -9,12 +9,16 @@
 
 namespace chutewear {
 
-YamlNode YamlNode::load_file(const std::string& path) {
+std::string read_text_file(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open the case file");
   std::stringstream text;
   text << in.rdbuf();
-  return load_string(text.str(), path);
+  return text.str();
+}
+
+YamlNode YamlNode::load_file(const std::string& path) {
+  return load_string(read_text_file(path), path);
 }
 
 YamlNode YamlNode::load_string(const std::string& text, const std::string& file) {

@@ -15,6 +15,9 @@
 
 namespace chutewear {
 
+/// The whole content of a text file. Throws InputError "<path>: cannot open ..." if unreadable.
+std::string read_text_file(const std::string& path);
+
 /// A YAML node together with the file it came from and its key path ("walls[2].normal").
 /// Reading a value checks its type; range checks go through `check`. All failures throw
 /// InputError as "FILE:LINE: PATH: what is wrong, got VALUE".

@@ -5,9 +5,12 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "dem/solver.hpp"
+#include "core/error.hpp"
+#include "io/checkpoint.hpp"
 #include "io/run_outputs.hpp"
 
 namespace chutewear {
@@ -31,6 +34,23 @@ TimeStepChoice choose_time_step(const Case& c, Diagnostics& diag) {
   return choice;
 }
 
+namespace {
+
+// Loads the checkpoint of `dir` into the case's world after checking it belongs to this case.
+Checkpoint load_for_resume(const std::string& dir, Case& c, double dt) {
+  Checkpoint ck = read_checkpoint(checkpoint_path(dir));
+  if (ck.case_fingerprint != c.fingerprint)
+    throw InputError(checkpoint_path(dir) + ": written for a different version of " + c.file +
+                     "; a changed case cannot be resumed, run it afresh");
+  if (ck.dt != dt || ck.particles.size() != c.world.particles.size())
+    throw InputError(checkpoint_path(dir) + ": time step or particle count differ from " +
+                     c.file);
+  c.world.particles = ck.particles;
+  return ck;
+}
+
+}  // namespace
+
 nlohmann::json run_case(Case& c, const RunOptions& options, Diagnostics& diag) {
   omp_set_num_threads(options.threads);
   const TimeStepChoice ts = choose_time_step(c, diag);
@@ -38,19 +58,41 @@ nlohmann::json run_case(Case& c, const RunOptions& options, Diagnostics& diag) {
   // The run ends within half a step of end_time.
   const std::uint64_t total_steps =
       std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(c.end_time / dt)));
-  // Frames and timeseries rows are due when the time reaches the next multiple of their
-  // interval (to half a step), and once more at the end if the last one fell short of it.
+  // Frames, rows and checkpoints are due when the time reaches the next multiple of their
+  // interval (to half a step); the counters say how many are done, the initial state included.
   const std::uint64_t trace_every = c.outputs.trace_every_steps;
-  std::uint64_t frames_written = 1, rows_written = 1;
+  std::uint64_t frames_written = 1, rows_written = 1, checkpoints_written = 1;
   auto due = [dt](double time, double interval, std::uint64_t written) {
     return time >= static_cast<double>(written) * interval - 0.5 * dt;
   };
 
-  RunOutputs out(options.out_dir, c);
-  Solver solver(c.world, SolverSettings{dt, c.skin});
-  out.write_frame(solver, c.world);
-  out.write_timeseries_row(solver, c.world);
-  out.write_trace(solver, c.world);
+  std::optional<Checkpoint> resumed;
+  if (options.resume) resumed = load_for_resume(options.out_dir, c, dt);
+  std::optional<RunOutputs> out_storage;
+  std::optional<Solver> solver_storage;
+  if (resumed) {
+    out_storage.emplace(options.out_dir, c, *resumed);
+    solver_storage.emplace(c.world, SolverSettings{dt, c.skin}, std::move(resumed->solver),
+                           resumed->neighbor_positions);
+    frames_written = resumed->frames_written;
+    rows_written = resumed->rows_written;
+    // The next checkpoint is the first one due after the resumed time.
+    checkpoints_written = 1 + static_cast<std::uint64_t>(std::floor(
+                                  (solver_storage->time() + 0.5 * dt) /
+                                  c.outputs.checkpoint_interval));
+  } else {
+    out_storage.emplace(options.out_dir, c);
+    solver_storage.emplace(c.world, SolverSettings{dt, c.skin});
+  }
+  RunOutputs& out = *out_storage;
+  Solver& solver = *solver_storage;
+  const std::uint64_t first_step = solver.step_count();
+  if (!resumed) {
+    out.write_frame(solver, c.world);
+    out.write_timeseries_row(solver, c.world);
+    out.write_trace(solver, c.world);
+    out.write_checkpoint(solver, c.world, frames_written, rows_written);
+  }
 
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
@@ -58,7 +100,8 @@ nlohmann::json run_case(Case& c, const RunOptions& options, Diagnostics& diag) {
   bool interrupted = false;
   auto progress = [&](Clock::time_point now) {
     if (!options.on_progress) return;
-    options.on_progress({solver.step_count(), total_steps, solver.time(), c.end_time,
+    options.on_progress({solver.step_count() - first_step, total_steps - first_step,
+                         solver.time(), c.end_time,
                          std::chrono::duration<double>(now - start).count()});
   };
   while (solver.step_count() < total_steps) {
@@ -75,8 +118,12 @@ nlohmann::json run_case(Case& c, const RunOptions& options, Diagnostics& diag) {
     }
     if (due(solver.time(), c.outputs.frame_interval, frames_written)) {
       out.write_frame(solver, c.world);
-      out.flush();
       ++frames_written;
+    }
+    if (due(solver.time(), c.outputs.checkpoint_interval, checkpoints_written)) {
+      out.flush();
+      out.write_checkpoint(solver, c.world, frames_written, rows_written);
+      ++checkpoints_written;
     }
     if ((s & 63) == 0) {
       const auto now = Clock::now();
@@ -89,14 +136,21 @@ nlohmann::json run_case(Case& c, const RunOptions& options, Diagnostics& diag) {
   const auto end = Clock::now();
   const double wall = std::chrono::duration<double>(end - start).count();
   const std::uint64_t s = solver.step_count();
-  const double last_frame = static_cast<double>(frames_written - 1) * c.outputs.frame_interval;
-  const double last_row = static_cast<double>(rows_written - 1) * c.outputs.timeseries_interval;
-  if (solver.time() > last_frame + 0.5 * dt) out.write_frame(solver, c.world);
-  if (solver.time() > last_row + 0.5 * dt) out.write_timeseries_row(solver, c.world);
+  if (!interrupted) {
+    // A last frame and row when end_time is not a multiple of their intervals.
+    const double last_frame = static_cast<double>(frames_written - 1) * c.outputs.frame_interval;
+    const double last_row =
+        static_cast<double>(rows_written - 1) * c.outputs.timeseries_interval;
+    if (solver.time() > last_frame + 0.5 * dt) out.write_frame(solver, c.world);
+    if (solver.time() > last_row + 0.5 * dt) out.write_timeseries_row(solver, c.world);
+  }
+  // An interrupted run stops between scheduled outputs: its checkpoint is taken here, so a
+  // resumed run writes exactly the rows and frames an uninterrupted one would have.
   out.flush();
+  out.write_checkpoint(solver, c.world, frames_written, rows_written);
   progress(end);
 
-  const double particle_steps = static_cast<double>(c.world.particles.size()) * s;
+  const double particle_steps = static_cast<double>(c.world.particles.size()) * (s - first_step);
   nlohmann::json summary = {
       {"status", interrupted ? "interrupted" : "completed"},
       {"case_file", c.file},
@@ -111,6 +165,7 @@ nlohmann::json run_case(Case& c, const RunOptions& options, Diagnostics& diag) {
         {"pair", ts.report.shortest_pair}}},
       {"steps_per_contact", ts.report.contact_time / dt},
       {"steps", s},
+      {"resumed_from_step", first_step},
       {"simulated_time", {{"value", solver.time()}, {"unit", "s"}}},
       {"threads", options.threads},
       {"wall_time", {{"value", wall}, {"unit", "s"}}},

@@ -30,6 +30,8 @@ struct RunOptions {
   std::function<void(const RunProgress&)> on_progress;
   /// When it turns true the run stops after the current step and closes its files cleanly.
   const std::atomic<bool>* stop = nullptr;
+  /// Continue the run whose checkpoint is in out_dir (same case file, unchanged).
+  bool resume = false;
 };
 
 /// The chosen time step with the figures it was chosen from.

@@ -3,6 +3,7 @@
 import csv
 import json
 import os
+import re
 import signal
 import subprocess
 import tempfile
@@ -189,6 +190,54 @@ class CheckAndInterrupt(unittest.TestCase):
             self.assertFalse([n for n in os.listdir(out) if n.endswith(".tmp")])
 
 
+class Resume(unittest.TestCase):
+    def test_resumed_run_equals_uninterrupted_run(self):
+        with open(TINY) as f:
+            text = f.read().replace("end_time: 0.05", "end_time: 4.0")
+        text = text.replace("every: 0.01", "every: 0.05")
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "case.yaml")
+            with open(path, "w") as f:
+                f.write(text)
+            whole, parts = os.path.join(d, "whole"), os.path.join(d, "parts")
+            r = run("run", path, "--out", whole, "--quiet")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            p = subprocess.Popen([BIN, "run", path, "--out", parts], stderr=subprocess.PIPE,
+                                 text=True)
+            while not os.path.exists(os.path.join(parts, "particles_00005.vtp")):
+                time.sleep(0.01)
+            p.send_signal(signal.SIGINT)
+            _, err = p.communicate(timeout=30)
+            self.assertEqual(p.returncode, 130, err)
+            self.assertIn("--resume", err)
+            with open(os.path.join(parts, "summary.json")) as f:
+                self.assertLess(json.load(f)["steps"], 100000)
+            r = run("run", path, "--out", parts, "--quiet", "--resume")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            for name in ("timeseries.csv", "trace.csv", "particles.pvd", "particles_00080.vtp"):
+                with open(os.path.join(whole, name), "rb") as a, \
+                        open(os.path.join(parts, name), "rb") as b:
+                    self.assertEqual(a.read(), b.read(), name + " differs after resume")
+
+    def test_resume_refuses_a_changed_case(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "case.yaml")
+            with open(TINY) as f:
+                text = f.read()
+            with open(path, "w") as f:
+                f.write(text)
+            out = os.path.join(d, "out")
+            self.assertEqual(run("run", path, "--out", out, "--quiet").returncode, 0)
+            with open(path, "w") as f:
+                f.write(text.replace("restitution: 0.5", "restitution: 0.6"))
+            r = run("run", path, "--out", out, "--quiet", "--resume")
+            self.assertEqual(r.returncode, 2)
+            self.assertIn("checkpoint.bin: written for a different version of", r.stderr)
+            r = run("run", path, "--out", os.path.join(d, "none"), "--quiet", "--resume")
+            self.assertEqual(r.returncode, 2)
+            self.assertIn("no checkpoint to resume from", r.stderr)
+
+
 class BundledCases(unittest.TestCase):
     def test_every_bundled_case_runs(self):
         cases_dir = os.path.join(ROOT, "cases")
@@ -196,8 +245,13 @@ class BundledCases(unittest.TestCase):
             path = os.path.join(cases_dir, name, "case.yaml")
             if not os.path.isfile(path):
                 continue
+            with open(path) as f:
+                is_dem = re.search(r"^(particles|fills):", f.read(), re.M) is not None
             with self.subTest(case=name), tempfile.TemporaryDirectory() as d:
-                r = run("run", path, "--out", d, "--quiet", "--threads", "2", timeout=600)
+                if is_dem:
+                    r = run("run", path, "--out", d, "--quiet", "--threads", "2", timeout=600)
+                else:  # a standalone plate FEM case
+                    r = run("fem", path, "--out", d, "--quiet", timeout=600)
                 self.assertEqual(r.returncode, 0, r.stderr)
                 with open(os.path.join(d, "summary.json")) as f:
                     self.assertEqual(json.load(f)["status"], "completed")
