@@ -6,6 +6,7 @@
 #include <iostream>
 #include <thread>
 
+#include "app/fem_command.hpp"
 #include "app/run_command.hpp"
 #include "core/error.hpp"
 
@@ -30,6 +31,14 @@ int main(int argc, char** argv) {
   CLI::App* check_cmd = cli.add_subcommand("check", "Validate a case file without running it");
   check_cmd->add_option("case", check_path, "case file (YAML)")->required();
 
+  std::string fem_path, fem_out;
+  bool fem_quiet = false;
+  CLI::App* fem_cmd =
+      cli.add_subcommand("fem", "Solve a standalone plate FEM case (docs/fem.md)");
+  fem_cmd->add_option("case", fem_path, "FEM case file (YAML)")->required();
+  fem_cmd->add_option("--out", fem_out, "output folder (default: results/<case name>)");
+  fem_cmd->add_flag("--quiet,-q", fem_quiet, "no report on stdout");
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -38,6 +47,7 @@ int main(int argc, char** argv) {
   try {
     if (*run_cmd) return run_command(run);
     if (*check_cmd) return check_command(check_path);
+    if (*fem_cmd) return run_fem_command(fem_path, fem_out, fem_quiet);
   } catch (const chutewear::InputError& e) {
     std::cerr << "error: " << e.what() << '\n';
     return 2;

@@ -4,10 +4,12 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# A GoogleTest executable; its tests get the tier (the folder name) as CTest label.
 function(chutewear_add_test_exe name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE chutewear GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+  get_filename_component(tier ${CMAKE_CURRENT_SOURCE_DIR} NAME)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${tier})
 endfunction()
 
 add_subdirectory(unit)

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <limits>
 
+#include "dem/parallel.hpp"
+
 namespace chutewear {
 namespace {
 
@@ -96,7 +98,8 @@ void build_neighbor_list(const std::vector<Vec3>& x, const std::vector<double>& 
 
   // Step 3: each thread scans a contiguous block of particles and keeps its rows; the blocks
   // are concatenated in particle order, so the list is the same for any thread count.
-  const int n_threads = omp_get_max_threads();
+  const int n_threads =
+      static_cast<std::ptrdiff_t>(n) > kMinParallel ? omp_get_max_threads() : 1;
   std::vector<std::vector<std::uint32_t>> block_partners(n_threads);
 #pragma omp parallel num_threads(n_threads)
   {
@@ -145,7 +148,7 @@ bool neighbor_list_outdated(const std::vector<Vec3>& x, const NeighborList& list
   const double limit2 = 0.25 * list.skin * list.skin;
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(x.size());
   int outdated = 0;
-#pragma omp parallel for schedule(static) reduction(| : outdated)
+#pragma omp parallel for schedule(static) reduction(| : outdated) if (n > kMinParallel)
   for (std::ptrdiff_t i = 0; i < n; ++i)
     if (norm2(x[i] - list.x_at_build[i]) > limit2) outdated = 1;
   return outdated != 0;

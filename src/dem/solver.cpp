@@ -4,6 +4,7 @@
 #include <cstddef>
 
 #include "core/error.hpp"
+#include "dem/parallel.hpp"
 
 namespace chutewear {
 
@@ -40,7 +41,7 @@ void Solver::rebuild_neighbors() {
   std::vector<std::uint8_t> touching(fresh.pair_count(), 0);
   if (!list_.row_start.empty()) {
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kMinParallel)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
       std::uint32_t a = list_.row_start[i];
       const std::uint32_t a_end = list_.row_start[i + 1];
@@ -65,7 +66,7 @@ void Solver::step() {
   const double dt = settings_.dt;
   const double half_dt = 0.5 * dt;
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kMinParallel)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     p.v[i] += (half_dt * p.inv_mass[i]) * p.force[i];
     p.omega[i] += (half_dt * p.inv_inertia[i]) * p.torque[i];
@@ -73,7 +74,7 @@ void Solver::step() {
   }
   if (neighbor_list_outdated(p.x, list_)) rebuild_neighbors();
   compute_forces(dt);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kMinParallel)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     p.v[i] += (half_dt * p.inv_mass[i]) * p.force[i];
     p.omega[i] += (half_dt * p.inv_inertia[i]) * p.torque[i];
@@ -99,7 +100,7 @@ void Solver::own_contacts(const Rolling& rolling, double dt) {
   const std::size_t n_particles = p.size();
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(n_particles);
   std::uint64_t touching = 0, wall_touching = 0;
-#pragma omp parallel for schedule(static) reduction(+ : touching, wall_touching)
+#pragma omp parallel for schedule(static) reduction(+ : touching, wall_touching) if (n > kMinParallel)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const Vec3 xi = p.x[i];
     const double ri = p.radius[i];
@@ -183,7 +184,7 @@ void Solver::gather_partner_shares() {
   Particles& p = world_.particles;
   const Vec3 g = world_.gravity;
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kMinParallel)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     Vec3 f = p.force[i] + p.mass[i] * g;
     Vec3 t = p.torque[i];
