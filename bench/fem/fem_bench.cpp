@@ -3,10 +3,13 @@
 //   fem_bench timing NX NY NZ [cholmod|ldlt]   time assembly, factorisation and solves
 //   fem_bench convergence                      alpha table against Kirchhoff (PHYSICS.md C7)
 //   fem_bench ccx NX NY NZ FILE.inp            the same plate as a CalculiX deck (C3D20)
+//   fem_bench case CASE.yaml OUT               the whole `chutewear fem` command, wall time
 // The plate is 1.5 m x 1.0 m x 10 mm steel (E = 206 GPa, nu = 0.3) under 1 kPa on the top face.
+#include "app/fem_command.hpp"
 #include "fem/constraints.hpp"
 #include "fem/loads.hpp"
 #include "fem/plate_mesh.hpp"
+#include "fem/recovery.hpp"
 #include "fem/solver.hpp"
 
 #include <sys/resource.h>
@@ -72,13 +75,16 @@ int timing(int nx, int ny, int nz, fem::SolverKind kind) {
     const Eigen::VectorXd again = solver.solve(f * (1.0 + 0.1 * i));
     resolve = std::min(resolve, solver.last_solve_seconds());
   }
+  const auto t1 = Clock::now();
+  const fem::NodalFields fields = fem::recover_fields(mesh, materials, u);
+  const double recovery_s = std::chrono::duration<double>(Clock::now() - t1).count();
   const auto& r = solver.report();
   std::printf(
       "elements %d x %d x %d hex20 | nodes %zu | dofs %d (free %d) | nnz(K) %lld | nnz(L) %lld\n"
       "mesh %.3f s | assembly %.3f s | factorisation %.3f s | first solve %.4f s | re-solve "
-      "%.4f s | factor memory %.1f MiB | peak RSS %.1f MiB | solver %s | w_max %.6e m\n",
+      "%.4f s | recovery %.3f s | factor memory %.1f MiB | peak RSS %.1f MiB | solver %s | w_max %.6e m\n",
       nx, ny, nz, mesh.nodes.size(), r.dofs, r.free_dofs, r.stiffness_nonzeros, r.factor_nonzeros,
-      mesh_s, r.assembly_seconds, r.factorisation_seconds, first, resolve,
+      mesh_s, r.assembly_seconds, r.factorisation_seconds, first, resolve, recovery_s,
       static_cast<double>(r.factor_bytes) / (1 << 20), peak_rss_mib(),
       std::string(fem::solver_name(kind)).c_str(), -u.reshaped(3, u.size() / 3).row(2).minCoeff());
   return 0;
@@ -159,12 +165,20 @@ int main(int argc, char** argv) {
                     argc > 5 && std::string(argv[5]) == "ldlt" ? fem::SolverKind::Ldlt
                                                                : fem::SolverKind::Cholmod);
     if (mode == "convergence") return convergence();
+    if (mode == "case" && argc >= 4) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const int rc = chutewear::app::run_fem_command(argv[2], argv[3], false);
+      std::printf("total wall %.3f s | peak RSS %.1f MiB\n",
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+                  peak_rss_mib());
+      return rc;
+    }
     if (mode == "ccx" && argc >= 6)
       return write_ccx(std::stoi(argv[2]), std::stoi(argv[3]), std::stoi(argv[4]), argv[5]);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;
   }
-  std::cerr << "usage: fem_bench timing NX NY NZ [cholmod|ldlt] | convergence | ccx NX NY NZ FILE\n";
+  std::cerr << "usage: fem_bench timing NX NY NZ [cholmod|ldlt] | convergence | ccx NX NY NZ FILE | case CASE OUT\n";
   return 2;
 }

@@ -9,7 +9,9 @@ chutewear_add_test_exe(fem_tests
 target_compile_definitions(fem_tests PRIVATE CHUTEWEAR_FEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # Benchmark driver (not a test): bench/fem/run_bench.sh runs it.
-add_executable(fem_bench ${CMAKE_CURRENT_SOURCE_DIR}/../../bench/fem/fem_bench.cpp)
+add_executable(fem_bench ${CMAKE_CURRENT_SOURCE_DIR}/../../bench/fem/fem_bench.cpp
+                         ${CMAKE_CURRENT_SOURCE_DIR}/../../app/fem_command.cpp)
+target_include_directories(fem_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 target_link_libraries(fem_bench PRIVATE chutewear)
 
 # The `chutewear fem` command end to end (app/fem_command.cpp compiled into the test).
