@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-# Three tiers (docs/testing.md): unit = pure kernels, verification = tiny simulations against
+# Three tiers (docs/validation.md): unit = pure kernels, verification = tiny simulations against
 # theory, io = the CLI end to end (bad input, outputs read back with VTK's own reader).
 find_package(GTest REQUIRED)
 include(GoogleTest)

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-# Tiny simulations against theory (docs/testing.md tier 2; PHYSICS.md A–C).
+# Tiny simulations against theory (docs/validation.md, tier 2; PHYSICS.md A–C).
 chutewear_add_test_exe(verification_tests
   test_hertz_impact.cpp test_restitution.cpp test_friction.cpp
   test_rolling_friction.cpp test_energy.cpp test_threads.cpp)
