@@ -82,7 +82,8 @@ int timing(int nx, int ny, int nz, fem::SolverKind kind) {
   std::printf(
       "elements %d x %d x %d hex20 | nodes %zu | dofs %d (free %d) | nnz(K) %lld | nnz(L) %lld\n"
       "mesh %.3f s | assembly %.3f s | factorisation %.3f s | first solve %.4f s | re-solve "
-      "%.4f s | recovery %.3f s | factor memory %.1f MiB | peak RSS %.1f MiB | solver %s | w_max %.6e m\n",
+      "%.4f s | recovery %.3f s | factor memory %.1f MiB | peak RSS %.1f MiB | solver %s | w_max "
+      "%.6e m\n",
       nx, ny, nz, mesh.nodes.size(), r.dofs, r.free_dofs, r.stiffness_nonzeros, r.factor_nonzeros,
       mesh_s, r.assembly_seconds, r.factorisation_seconds, first, resolve, recovery_s,
       static_cast<double>(r.factor_bytes) / (1 << 20), peak_rss_mib(),
@@ -96,26 +97,30 @@ double alpha(double a, double b, bool clamped, int per_metre, int nz, fem::Eleme
   const std::vector<fem::ElasticMaterial> materials = {kSteel};
   fem::StaticSolver solver(mesh, materials, supports(mesh, clamped));
   const Eigen::VectorXd u = solver.solve(pressure_load(mesh));
-  const double w = -u(3 * fem::nearest_node(mesh, Eigen::Vector3d(b / 2, a / 2, kThickness / 2)) + 2);
+  const double w =
+      -u(3 * fem::nearest_node(mesh, Eigen::Vector3d(b / 2, a / 2, kThickness / 2)) + 2);
   const double d = kSteel.youngs_modulus * std::pow(kThickness, 3) / (12 * (1 - 0.09));
   return w * d / (kPressure * std::pow(a, 4));
 }
 
 int convergence() {
-  struct Row { double b; bool clamped; double ref; };
-  const Row rows[] = {{1.5, false, 0.007724}, {1.0, false, 0.004062},
-                      {1.5, true, 0.00220}, {1.0, true, 0.001265}};
-  std::printf("| element | in-plane size | through thickness | b/a | support | alpha FEM | alpha ref | error |\n");
+  struct Row {
+    double b;
+    bool clamped;
+    double ref;
+  };
+  const Row rows[] = {
+      {1.5, false, 0.007724}, {1.0, false, 0.004062}, {1.5, true, 0.00220}, {1.0, true, 0.001265}};
+  std::printf(
+      "| element | in-plane size | through thickness | b/a | support | alpha FEM | alpha ref | "
+      "error |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
   for (const Row& row : rows)
-    for (auto [type, per_metre, nz] : {std::tuple{fem::ElementType::Hex20, 5, 2},
-                                       std::tuple{fem::ElementType::Hex20, 10, 1},
-                                       std::tuple{fem::ElementType::Hex20, 10, 2},
-                                       std::tuple{fem::ElementType::Hex20, 20, 1},
-                                       std::tuple{fem::ElementType::Hex20, 20, 2},
-                                       std::tuple{fem::ElementType::Hex20, 40, 2},
-                                       std::tuple{fem::ElementType::Hex8, 20, 2},
-                                       std::tuple{fem::ElementType::Hex8, 40, 4}}) {
+    for (auto [type, per_metre, nz] :
+         {std::tuple{fem::ElementType::Hex20, 5, 2}, std::tuple{fem::ElementType::Hex20, 10, 1},
+          std::tuple{fem::ElementType::Hex20, 10, 2}, std::tuple{fem::ElementType::Hex20, 20, 1},
+          std::tuple{fem::ElementType::Hex20, 20, 2}, std::tuple{fem::ElementType::Hex20, 40, 2},
+          std::tuple{fem::ElementType::Hex8, 20, 2}, std::tuple{fem::ElementType::Hex8, 40, 4}}) {
       const double al = alpha(1.0, row.b, row.clamped, per_metre, nz, type);
       std::printf("| %s | %.0f mm | %d | %.1f | %s | %.6f | %.6f | %+.2f %% |\n",
                   std::string(fem::element_name(type)).c_str(), 1000.0 / per_metre, nz, row.b,
@@ -150,7 +155,8 @@ int write_ccx(int nx, int ny, int nz, const std::string& path) {
     if (dof % 3 == 0) out << dof / 3 + 1 << (++count % 10 == 0 ? ",\n" : ", ");
   out << "\n*BOUNDARY\nFIXED, 1, 3\n*MATERIAL, NAME=STEEL\n*ELASTIC\n206e9, 0.3\n"
       << "*SOLID SECTION, ELSET=EALL, MATERIAL=STEEL\n*STEP\n*STATIC\n*DLOAD\n";
-  for (const fem::FaceRef& f : mesh.face_sets.at("top")) out << f.element + 1 << ", P2, " << kPressure << "\n";
+  for (const fem::FaceRef& f : mesh.face_sets.at("top"))
+    out << f.element + 1 << ", P2, " << kPressure << "\n";
   out << "*NODE FILE\nU\n*EL FILE\nS\n*END STEP\n";
   return 0;
 }
@@ -179,6 +185,7 @@ int main(int argc, char** argv) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;
   }
-  std::cerr << "usage: fem_bench timing NX NY NZ [cholmod|ldlt] | convergence | ccx NX NY NZ FILE | case CASE OUT\n";
+  std::cerr << "usage: fem_bench timing NX NY NZ [cholmod|ldlt] | convergence | ccx NX NY NZ FILE "
+               "| case CASE OUT\n";
   return 2;
 }

@@ -50,8 +50,8 @@ SparseMatrix assemble_stiffness(const Mesh& mesh, std::span<const ElasticMateria
   const int nn = mesh.nodes_per_element();
   for (int e = 0; e < ne; ++e) {
     const auto ids = mesh.element(e);
-    const Eigen::MatrixXd ke = element_stiffness(mesh.type, mesh.element_coordinates(e),
-                                                 materials[mesh.material[e]]);
+    const Eigen::MatrixXd ke =
+        element_stiffness(mesh.type, mesh.element_coordinates(e), materials[mesh.material[e]]);
     for (int lb = 0; lb < nn; ++lb) {
       const int b = ids[lb];
       for (int la = 0; la < nn; ++la) {

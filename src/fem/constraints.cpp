@@ -14,9 +14,9 @@ void Constraints::prescribe(int node, int component, double value) {
   const auto [it, inserted] = values_.emplace(dof, value);
   if (!inserted && it->second != value) {
     std::ostringstream msg;
-    msg << "node " << node << " component " << "xyz"[component]
-        << " is prescribed twice with different values (" << it->second << " and " << value
-        << ")";
+    msg << "node " << node << " component "
+        << "xyz"[component] << " is prescribed twice with different values (" << it->second
+        << " and " << value << ")";
     throw InputError(msg.str());
   }
 }

@@ -70,7 +70,8 @@ void hex20_shape(const Vector3d& p, Eigen::VectorXd& n, Eigen::MatrixXd& dn) {
     const Vector3d& c = kHexNodes[a];
     const double xs = 1 + p.x() * c.x(), ys = 1 + p.y() * c.y(), zs = 1 + p.z() * c.z();
     if (a < 8) {
-      // Corner: N = (1+xi xi_a)(1+eta eta_a)(1+zeta zeta_a)(xi xi_a + eta eta_a + zeta zeta_a - 2)/8
+      // Corner: N = (1+xi xi_a)(1+eta eta_a)(1+zeta zeta_a)(xi xi_a + eta eta_a + zeta zeta_a -
+      // 2)/8
       const double s = p.x() * c.x() + p.y() * c.y() + p.z() * c.z() - 2.0;
       n(a) = xs * ys * zs * s / 8.0;
       dn(a, 0) = c.x() * ys * zs * (s + xs) / 8.0;
@@ -110,8 +111,7 @@ void hex8_shape(const Vector3d& p, Eigen::VectorXd& n, Eigen::MatrixXd& dn) {
 }
 
 // Volume coordinates L0 = 1-r-s-t, L1 = r, L2 = s, L3 = t and dL/d(r,s,t).
-void volume_coordinates(const Vector3d& p, std::array<double, 4>& l,
-                        std::array<Vector3d, 4>& dl) {
+void volume_coordinates(const Vector3d& p, std::array<double, 4>& l, std::array<Vector3d, 4>& dl) {
   l = {1 - p.x() - p.y() - p.z(), p.x(), p.y(), p.z()};
   dl = {Vector3d(-1, -1, -1), Vector3d(1, 0, 0), Vector3d(0, 1, 0), Vector3d(0, 0, 1)};
 }
@@ -162,20 +162,28 @@ Eigen::MatrixXd make_extrapolation(ElementType type) {
 
 int node_count(ElementType type) {
   switch (type) {
-    case ElementType::Hex8: return 8;
-    case ElementType::Hex20: return 20;
-    case ElementType::Tet4: return 4;
-    case ElementType::Tet10: return 10;
+    case ElementType::Hex8:
+      return 8;
+    case ElementType::Hex20:
+      return 20;
+    case ElementType::Tet4:
+      return 4;
+    case ElementType::Tet10:
+      return 10;
   }
   throw std::logic_error("node_count: unknown element type");
 }
 
 int node_count(FaceType type) {
   switch (type) {
-    case FaceType::Quad4: return 4;
-    case FaceType::Quad8: return 8;
-    case FaceType::Tri3: return 3;
-    case FaceType::Tri6: return 6;
+    case FaceType::Quad4:
+      return 4;
+    case FaceType::Quad8:
+      return 8;
+    case FaceType::Tri3:
+      return 3;
+    case FaceType::Tri6:
+      return 6;
   }
   throw std::logic_error("node_count: unknown face type");
 }
@@ -186,30 +194,42 @@ int face_count(ElementType type) {
 
 FaceType face_type(ElementType type) {
   switch (type) {
-    case ElementType::Hex8: return FaceType::Quad4;
-    case ElementType::Hex20: return FaceType::Quad8;
-    case ElementType::Tet4: return FaceType::Tri3;
-    case ElementType::Tet10: return FaceType::Tri6;
+    case ElementType::Hex8:
+      return FaceType::Quad4;
+    case ElementType::Hex20:
+      return FaceType::Quad8;
+    case ElementType::Tet4:
+      return FaceType::Tri3;
+    case ElementType::Tet10:
+      return FaceType::Tri6;
   }
   throw std::logic_error("face_type: unknown element type");
 }
 
 int vtk_cell_type(ElementType type) {
   switch (type) {
-    case ElementType::Hex8: return 12;
-    case ElementType::Hex20: return 25;
-    case ElementType::Tet4: return 10;
-    case ElementType::Tet10: return 24;
+    case ElementType::Hex8:
+      return 12;
+    case ElementType::Hex20:
+      return 25;
+    case ElementType::Tet4:
+      return 10;
+    case ElementType::Tet10:
+      return 24;
   }
   throw std::logic_error("vtk_cell_type: unknown element type");
 }
 
 std::string_view element_name(ElementType type) {
   switch (type) {
-    case ElementType::Hex8: return "hex8";
-    case ElementType::Hex20: return "hex20";
-    case ElementType::Tet4: return "tet4";
-    case ElementType::Tet10: return "tet10";
+    case ElementType::Hex8:
+      return "hex8";
+    case ElementType::Hex20:
+      return "hex20";
+    case ElementType::Tet4:
+      return "tet4";
+    case ElementType::Tet10:
+      return "tet10";
   }
   throw std::logic_error("element_name: unknown element type");
 }
@@ -230,10 +250,18 @@ std::span<const Eigen::Vector3d> node_natural_coordinates(ElementType type) {
 void element_shape(ElementType type, const Eigen::Vector3d& xi, Eigen::VectorXd& n,
                    Eigen::MatrixXd& dn) {
   switch (type) {
-    case ElementType::Hex8: hex8_shape(xi, n, dn); return;
-    case ElementType::Hex20: hex20_shape(xi, n, dn); return;
-    case ElementType::Tet4: tet_shape(false, xi, n, dn); return;
-    case ElementType::Tet10: tet_shape(true, xi, n, dn); return;
+    case ElementType::Hex8:
+      hex8_shape(xi, n, dn);
+      return;
+    case ElementType::Hex20:
+      hex20_shape(xi, n, dn);
+      return;
+    case ElementType::Tet4:
+      tet_shape(false, xi, n, dn);
+      return;
+    case ElementType::Tet10:
+      tet_shape(true, xi, n, dn);
+      return;
   }
 }
 
@@ -308,10 +336,14 @@ const std::vector<QuadraturePoint>& stiffness_rule(ElementType type) {
                                         {Vector3d(b, b, a), 1.0 / 24}};
   }();
   switch (type) {
-    case ElementType::Hex8: return hex8;
-    case ElementType::Hex20: return hex27;
-    case ElementType::Tet4: return tet1;
-    case ElementType::Tet10: return tet4;
+    case ElementType::Hex8:
+      return hex8;
+    case ElementType::Hex20:
+      return hex27;
+    case ElementType::Tet4:
+      return tet1;
+    case ElementType::Tet10:
+      return tet4;
   }
   throw std::logic_error("stiffness_rule: unknown element type");
 }
@@ -335,10 +367,14 @@ const std::vector<QuadraturePoint>& face_rule(FaceType type) {
     return r;
   }();
   switch (type) {
-    case FaceType::Quad4: return quad2;
-    case FaceType::Quad8: return quad3;
-    case FaceType::Tri3: return tri3;
-    case FaceType::Tri6: return tri6;
+    case FaceType::Quad4:
+      return quad2;
+    case FaceType::Quad8:
+      return quad3;
+    case FaceType::Tri3:
+      return tri3;
+    case FaceType::Tri6:
+      return tri6;
   }
   throw std::logic_error("face_rule: unknown face type");
 }
@@ -353,9 +389,12 @@ const std::vector<Eigen::Vector3d>& recovery_points(ElementType type) {
   static const std::vector<Eigen::Vector3d> tet10(kTetNodes.begin(), kTetNodes.end());
   switch (type) {
     case ElementType::Hex8:
-    case ElementType::Hex20: return hex;
-    case ElementType::Tet4: return tet4;
-    case ElementType::Tet10: return tet10;
+    case ElementType::Hex20:
+      return hex;
+    case ElementType::Tet4:
+      return tet4;
+    case ElementType::Tet10:
+      return tet10;
   }
   throw std::logic_error("recovery_points: unknown element type");
 }
@@ -366,10 +405,14 @@ const Eigen::MatrixXd& recovery_extrapolation(ElementType type) {
   static const Eigen::MatrixXd tet4 = make_extrapolation(ElementType::Tet4);
   static const Eigen::MatrixXd tet10 = make_extrapolation(ElementType::Tet10);
   switch (type) {
-    case ElementType::Hex8: return hex8;
-    case ElementType::Hex20: return hex20;
-    case ElementType::Tet4: return tet4;
-    case ElementType::Tet10: return tet10;
+    case ElementType::Hex8:
+      return hex8;
+    case ElementType::Hex20:
+      return hex20;
+    case ElementType::Tet4:
+      return tet4;
+    case ElementType::Tet10:
+      return tet10;
   }
   throw std::logic_error("recovery_extrapolation: unknown element type");
 }

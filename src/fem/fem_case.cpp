@@ -72,7 +72,8 @@ SurfaceTriangleLoads read_triangle_loads_csv(const std::string& text, const std:
       try {
         size_t used = 0;
         v.push_back(std::stod(cell, &used));
-        if (cell.find_first_not_of(" \t", used) != std::string::npos) throw std::invalid_argument(cell);
+        if (cell.find_first_not_of(" \t", used) != std::string::npos)
+          throw std::invalid_argument(cell);
       } catch (const std::exception&) {
         throw InputError(source + ":" + std::to_string(number) + ": not a number: '" + cell + "'");
       }
@@ -158,7 +159,8 @@ FemCase read_fem_case(const std::string& path) {
     }
     std::uint64_t total = static_cast<std::uint64_t>(spec.elements_x) * spec.elements_y;
     for (const PlateLayer& l : spec.layers) total *= static_cast<std::uint64_t>(l.elements);
-    counts.check(total <= kMaxElements, "gives more than " + std::to_string(kMaxElements) + " elements");
+    counts.check(total <= kMaxElements,
+                 "gives more than " + std::to_string(kMaxElements) + " elements");
     c.mesh = generate_plate_mesh(spec);
     c.mesh_origin = "plate generator";
   } else {
@@ -180,7 +182,8 @@ FemCase read_fem_case(const std::string& path) {
       where.fail("no node set '" + name + "' (available: " + available(c.mesh.node_sets) + ")");
     return it->second;
   };
-  auto face_set = [&](const std::string& name, const YamlNode& where) -> const std::vector<FaceRef>& {
+  auto face_set = [&](const std::string& name,
+                      const YamlNode& where) -> const std::vector<FaceRef>& {
     const auto it = c.mesh.face_sets.find(name);
     if (it == c.mesh.face_sets.end())
       where.fail("no face set '" + name + "' (available: " + available(c.mesh.face_sets) + ")");
@@ -202,7 +205,8 @@ FemCase read_fem_case(const std::string& path) {
       s.allow_only({"type", "set"});
       // clamped: every DOF of the set; simply_supported: a hinge line, every translation of the
       // line's nodes fixed (rotation about the line stays free in a solid model).
-      for (const auto& [name, where] : set_names(s["set"])) c.constraints.fix(node_set(name, where));
+      for (const auto& [name, where] : set_names(s["set"]))
+        c.constraints.fix(node_set(name, where));
     } else if (type == "fixed") {
       s.allow_only({"type", "set", "dofs"});
       std::array<bool, 3> dofs = {true, true, true};
@@ -216,7 +220,8 @@ FemCase read_fem_case(const std::string& path) {
           dofs[axis[0] - 'x'] = true;
         }
       }
-      for (const auto& [name, where] : set_names(s["set"])) c.constraints.fix(node_set(name, where), dofs);
+      for (const auto& [name, where] : set_names(s["set"]))
+        c.constraints.fix(node_set(name, where), dofs);
     } else if (type == "bolts") {
       s.allow_only({"type", "points", "radius"});
       double radius = 0;
@@ -231,12 +236,14 @@ FemCase read_fem_case(const std::string& path) {
       for (const YamlNode& p : list) {
         p.check(p.is_sequence() && p.elements().size() == 2, "expected [x, y]");
         const Eigen::Vector2d axis(p.elements()[0].number(), p.elements()[1].number());
-        p.check(axis.x() >= lo.x() && axis.x() <= hi.x() && axis.y() >= lo.y() && axis.y() <= hi.y(),
-                "bolt axis lies outside the plate");
+        p.check(
+            axis.x() >= lo.x() && axis.x() <= hi.x() && axis.y() >= lo.y() && axis.y() <= hi.y(),
+            "bolt axis lies outside the plate");
         const std::vector<int> nodes = bolt_nodes(c.mesh, axis, radius);
         c.constraints.fix(nodes);
         std::ostringstream note;
-        note << "bolt at (" << axis.x() << ", " << axis.y() << ") fixes " << nodes.size() << " nodes";
+        note << "bolt at (" << axis.x() << ", " << axis.y() << ") fixes " << nodes.size()
+             << " nodes";
         c.notes.push_back(note.str());
       }
     } else {
@@ -256,7 +263,8 @@ FemCase read_fem_case(const std::string& path) {
     if (type == "pressure") {
       l.allow_only({"type", "set", "value"});
       const double value = l["value"].number();
-      for (const auto& [name, where] : set_names(l["set"])) add_pressure(c.mesh, face_set(name, where), value, c.load);
+      for (const auto& [name, where] : set_names(l["set"]))
+        add_pressure(c.mesh, face_set(name, where), value, c.load);
     } else if (type == "force") {
       l.allow_only({"type", "point", "force"});
       const Eigen::Vector3d p = point3(l["point"]);
@@ -264,8 +272,8 @@ FemCase read_fem_case(const std::string& path) {
       add_nodal_force(c.load, node, point3(l["force"]));
       std::ostringstream note;
       const Eigen::Vector3d& x = c.mesh.nodes[node];
-      note << "force at (" << p.x() << ", " << p.y() << ", " << p.z() << ") applied to node " << node
-           << " at (" << x.x() << ", " << x.y() << ", " << x.z() << ")";
+      note << "force at (" << p.x() << ", " << p.y() << ", " << p.z() << ") applied to node "
+           << node << " at (" << x.x() << ", " << x.y() << ", " << x.z() << ")";
       c.notes.push_back(note.str());
     } else if (type == "triangle_forces") {
       l.allow_only({"type", "file", "set"});
@@ -285,7 +293,8 @@ FemCase read_fem_case(const std::string& path) {
            << r.max_distance << " m)";
       c.notes.push_back(note.str());
     } else {
-      type_node.fail("unknown load type '" + type + "' (allowed: pressure, force, triangle_forces)");
+      type_node.fail("unknown load type '" + type +
+                     "' (allowed: pressure, force, triangle_forces)");
     }
   }
 

@@ -26,10 +26,13 @@ void write_atomically(const fs::path& path, const std::string& text) {
   }
   std::error_code ec;
   fs::rename(tmp, path, ec);
-  if (ec) throw RunError("cannot rename " + tmp.string() + " to " + path.string() + ": " + ec.message());
+  if (ec)
+    throw RunError("cannot rename " + tmp.string() + " to " + path.string() + ": " + ec.message());
 }
 
-nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+nlohmann::json vec(const Eigen::Vector3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
 
 nlohmann::json extreme(const Extreme& e) {
   return {{"value", e.value}, {"node", e.node}, {"position", vec(e.position)}};
@@ -39,8 +42,8 @@ nlohmann::json extreme(const Extreme& e) {
 // engineering shear strain into tensor components.
 void write_tensor(std::ostringstream& out, const Voigt& v, double shear_scale) {
   const double xy = v(3) * shear_scale, yz = v(4) * shear_scale, xz = v(5) * shear_scale;
-  out << v(0) << ' ' << xy << ' ' << xz << ' ' << xy << ' ' << v(1) << ' ' << yz << ' ' << xz
-      << ' ' << yz << ' ' << v(2) << '\n';
+  out << v(0) << ' ' << xy << ' ' << xz << ' ' << xy << ' ' << v(1) << ' ' << yz << ' ' << xz << ' '
+      << yz << ' ' << v(2) << '\n';
 }
 
 }  // namespace
@@ -59,46 +62,49 @@ FemResult solve_fem_case(const FemCase& c) {
   r.applied_force = total_force(c.load);
   // Reactions: K u - f at the prescribed DOFs (elsewhere it is round-off).
   const Eigen::VectorXd residual = solver.residual_forces(u, c.load);
-  for (const auto& [dof, value] : c.constraints.values()) r.reaction_force(dof % 3) += residual(dof);
+  for (const auto& [dof, value] : c.constraints.values())
+    r.reaction_force(dof % 3) += residual(dof);
   return r;
 }
 
 nlohmann::json fem_summary(const FemCase& c, const FemResult& r) {
   nlohmann::json mats = nlohmann::json::array();
   for (const ElasticMaterial& m : c.materials)
-    mats.push_back({{"name", m.name}, {"youngs_modulus_Pa", m.youngs_modulus}, {"poisson_ratio", m.poisson_ratio}});
+    mats.push_back({{"name", m.name},
+                    {"youngs_modulus_Pa", m.youngs_modulus},
+                    {"poisson_ratio", m.poisson_ratio}});
   const double scale = std::max(r.applied_force.norm(), 1e-300);
-  return {
-      {"case", c.name},
-      {"source", c.source},
-      {"mesh",
-       {{"origin", c.mesh_origin},
-        {"element", std::string(element_name(c.mesh.type))},
-        {"nodes", c.mesh.nodes.size()},
-        {"elements", c.mesh.element_count()},
-        {"dofs", r.solver.dofs},
-        {"free_dofs", r.solver.free_dofs}}},
-      {"materials", mats},
-      {"solver",
-       {{"kind", std::string(solver_name(r.solver.kind))},
-        {"stiffness_nonzeros", r.solver.stiffness_nonzeros},
-        {"factor_nonzeros", r.solver.factor_nonzeros},
-        {"factor_bytes", r.solver.factor_bytes},
-        {"pivot_ratio", r.solver.pivot_ratio},
-        {"assembly_s", r.solver.assembly_seconds},
-        {"factorisation_s", r.solver.factorisation_seconds},
-        {"solve_s", r.solve_seconds},
-        {"recovery_s", r.recovery_seconds}}},
-      {"equilibrium",
-       {{"applied_force_N", vec(r.applied_force)},
-        {"reaction_force_N", vec(r.reaction_force)},
-        {"relative_error", (r.applied_force + r.reaction_force).norm() / scale}}},
-      {"max",
-       {{"displacement_m", extreme(r.extremes.displacement)},
-        {"displacement_z_m", extreme(r.extremes.displacement_z)},
-        {"von_mises_Pa", extreme(r.extremes.von_mises)}}},
-      {"notes", c.notes},
-      {"files", c.write_vtu ? nlohmann::json{"fem.vtu", "summary.json"} : nlohmann::json{"summary.json"}}};
+  return {{"case", c.name},
+          {"source", c.source},
+          {"mesh",
+           {{"origin", c.mesh_origin},
+            {"element", std::string(element_name(c.mesh.type))},
+            {"nodes", c.mesh.nodes.size()},
+            {"elements", c.mesh.element_count()},
+            {"dofs", r.solver.dofs},
+            {"free_dofs", r.solver.free_dofs}}},
+          {"materials", mats},
+          {"solver",
+           {{"kind", std::string(solver_name(r.solver.kind))},
+            {"stiffness_nonzeros", r.solver.stiffness_nonzeros},
+            {"factor_nonzeros", r.solver.factor_nonzeros},
+            {"factor_bytes", r.solver.factor_bytes},
+            {"pivot_ratio", r.solver.pivot_ratio},
+            {"assembly_s", r.solver.assembly_seconds},
+            {"factorisation_s", r.solver.factorisation_seconds},
+            {"solve_s", r.solve_seconds},
+            {"recovery_s", r.recovery_seconds}}},
+          {"equilibrium",
+           {{"applied_force_N", vec(r.applied_force)},
+            {"reaction_force_N", vec(r.reaction_force)},
+            {"relative_error", (r.applied_force + r.reaction_force).norm() / scale}}},
+          {"max",
+           {{"displacement_m", extreme(r.extremes.displacement)},
+            {"displacement_z_m", extreme(r.extremes.displacement_z)},
+            {"von_mises_Pa", extreme(r.extremes.von_mises)}}},
+          {"notes", c.notes},
+          {"files", c.write_vtu ? nlohmann::json{"fem.vtu", "summary.json"}
+                                : nlohmann::json{"summary.json"}}};
 }
 
 std::string fem_vtu(const Mesh& mesh, const NodalFields& fields) {
@@ -111,11 +117,14 @@ std::string fem_vtu(const Mesh& mesh, const NodalFields& fields) {
          "header_type=\"UInt64\">\n<UnstructuredGrid>\n"
       << "<Piece NumberOfPoints=\"" << nn << "\" NumberOfCells=\"" << ne << "\">\n";
   out << "<PointData Vectors=\"displacement\" Scalars=\"von_mises\" Tensors=\"stress\">\n";
-  out << "<DataArray type=\"Float64\" Name=\"displacement\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  out << "<DataArray type=\"Float64\" Name=\"displacement\" NumberOfComponents=\"3\" "
+         "format=\"ascii\">\n";
   for (const auto& d : fields.displacement) out << d.x() << ' ' << d.y() << ' ' << d.z() << '\n';
-  out << "</DataArray>\n<DataArray type=\"Float64\" Name=\"strain\" NumberOfComponents=\"9\" format=\"ascii\">\n";
+  out << "</DataArray>\n<DataArray type=\"Float64\" Name=\"strain\" NumberOfComponents=\"9\" "
+         "format=\"ascii\">\n";
   for (const auto& e : fields.strain) write_tensor(out, e, 0.5);
-  out << "</DataArray>\n<DataArray type=\"Float64\" Name=\"stress\" NumberOfComponents=\"9\" format=\"ascii\">\n";
+  out << "</DataArray>\n<DataArray type=\"Float64\" Name=\"stress\" NumberOfComponents=\"9\" "
+         "format=\"ascii\">\n";
   for (const auto& s : fields.stress) write_tensor(out, s, 1.0);
   out << "</DataArray>\n<DataArray type=\"Float64\" Name=\"von_mises\" format=\"ascii\">\n";
   for (double v : fields.von_mises) out << v << '\n';

@@ -14,11 +14,11 @@ namespace chutewear::fem {
 
 /// Results of one solved case.
 struct FemResult {
-  SolverReport solver;             ///< sizes and timings of assembly and factorisation
-  double solve_seconds = 0;        ///< forward/back substitution, wall time
-  double recovery_seconds = 0;     ///< strain/stress recovery, wall time
-  NodalFields fields;              ///< nodal displacement, strain, stress, von Mises
-  FieldExtremes extremes;          ///< maxima and where they are
+  SolverReport solver;          ///< sizes and timings of assembly and factorisation
+  double solve_seconds = 0;     ///< forward/back substitution, wall time
+  double recovery_seconds = 0;  ///< strain/stress recovery, wall time
+  NodalFields fields;           ///< nodal displacement, strain, stress, von Mises
+  FieldExtremes extremes;       ///< maxima and where they are
   Eigen::Vector3d applied_force = Eigen::Vector3d::Zero();   ///< sum of the loads, N
   Eigen::Vector3d reaction_force = Eigen::Vector3d::Zero();  ///< sum of the support reactions, N
 };
@@ -37,6 +37,7 @@ std::string fem_vtu(const Mesh& mesh, const NodalFields& fields);
 /// Writes fem.vtu (if the case asks for it) and summary.json into out_dir, creating it; each file
 /// goes to a temporary name first and is renamed, so a reader never sees half a file. Throws
 /// RunError when a file cannot be written.
-void write_fem_outputs(const std::string& out_dir, const FemCase& fem_case, const FemResult& result);
+void write_fem_outputs(const std::string& out_dir, const FemCase& fem_case,
+                       const FemResult& result);
 
 }  // namespace chutewear::fem

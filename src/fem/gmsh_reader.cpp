@@ -93,26 +93,39 @@ class Tokens {
 
 int gmsh_node_count(long long type) {
   switch (type) {
-    case 1: return 2;    // line
-    case 2: return 3;    // triangle
-    case 3: return 4;    // quadrangle
-    case 4: return 4;    // tetrahedron
-    case 5: return 8;    // hexahedron
-    case 8: return 3;    // 3-node line
-    case 9: return 6;    // 6-node triangle
-    case 10: return 9;   // 9-node quadrangle
-    case 11: return 10;  // 10-node tetrahedron
-    case 15: return 1;   // point
-    case 16: return 8;   // 8-node quadrangle
-    case 17: return 20;  // 20-node hexahedron
-    default: return -1;
+    case 1:
+      return 2;  // line
+    case 2:
+      return 3;  // triangle
+    case 3:
+      return 4;  // quadrangle
+    case 4:
+      return 4;  // tetrahedron
+    case 5:
+      return 8;  // hexahedron
+    case 8:
+      return 3;  // 3-node line
+    case 9:
+      return 6;  // 6-node triangle
+    case 10:
+      return 9;  // 9-node quadrangle
+    case 11:
+      return 10;  // 10-node tetrahedron
+    case 15:
+      return 1;  // point
+    case 16:
+      return 8;  // 8-node quadrangle
+    case 17:
+      return 20;  // 20-node hexahedron
+    default:
+      return -1;
   }
 }
 
 // Gmsh-to-VTK local node order: vtk[k] = gmsh[perm[k]]. Gmsh numbers the 20-node hexahedron's
 // edges 0-1, 0-3, 0-4, 1-2, 1-5, 2-3, 2-6, 3-7, 4-5, 4-7, 5-6, 6-7 and the 10-node
 // tetrahedron's 0-1, 1-2, 2-0, 3-0, 3-2, 3-1 (manual, "Node ordering"); corners agree with VTK.
-const std::array<int, 20> kHex20Perm = {0, 1, 2,  3,  4,  5,  6,  7,  8,  11,
+const std::array<int, 20> kHex20Perm = {0,  1, 2,  3,  4,  5,  6,  7,  8,  11,
                                         13, 9, 16, 18, 19, 17, 10, 12, 14, 15};
 const std::array<int, 10> kTet10Perm = {0, 1, 2, 3, 4, 5, 6, 7, 9, 8};
 
@@ -120,7 +133,7 @@ const std::array<int, 10> kTet10Perm = {0, 1, 2, 3, 4, 5, 6, 7, 9, 8};
 
 Mesh read_gmsh(std::istream& in, const std::string& source) {
   Tokens tok(in, source);
-  std::map<std::pair<int, int>, std::string> physical_names;  // (dim, tag) -> name
+  std::map<std::pair<int, int>, std::string> physical_names;         // (dim, tag) -> name
   std::map<std::pair<int, int>, std::vector<int>> entity_physicals;  // (dim, entity) -> tags
   std::unordered_map<long long, int> node_index;
   Mesh mesh;
@@ -139,7 +152,8 @@ Mesh read_gmsh(std::istream& in, const std::string& source) {
       const long long file_type = tok.integer();
       tok.integer();  // data size
       if (version.rfind("4.1", 0) != 0)
-        tok.fail("MSH version " + version + " is not supported; export MSH 4.1 (gmsh -format msh41)");
+        tok.fail("MSH version " + version +
+                 " is not supported; export MSH 4.1 (gmsh -format msh41)");
       if (file_type != 0) tok.fail("binary MSH is not supported; export ASCII (gmsh -bin 0)");
       tok.expect("$EndMeshFormat");
       have_format = true;
@@ -162,7 +176,8 @@ Mesh read_gmsh(std::istream& in, const std::string& source) {
           for (int c = 0; c < (dim == 0 ? 3 : 6); ++c) tok.real();
           const long long np = tok.integer();
           std::vector<int> phys;
-          for (long long p = 0; p < np; ++p) phys.push_back(static_cast<int>(std::llabs(tok.integer())));
+          for (long long p = 0; p < np; ++p)
+            phys.push_back(static_cast<int>(std::llabs(tok.integer())));
           entity_physicals[{dim, tag}] = phys;
           if (dim > 0) {
             const long long nb = tok.integer();
@@ -181,7 +196,8 @@ Mesh read_gmsh(std::istream& in, const std::string& source) {
         tok.integer();
         const long long parametric = tok.integer();
         const long long n = tok.integer();
-        if (parametric != 0) tok.fail("parametric nodes are not supported; export without -parametric");
+        if (parametric != 0)
+          tok.fail("parametric nodes are not supported; export without -parametric");
         std::vector<long long> tags(static_cast<size_t>(n));
         for (auto& t : tags) t = tok.integer();
         for (long long t : tags) {
@@ -212,7 +228,8 @@ Mesh read_gmsh(std::istream& in, const std::string& source) {
           for (int& id : ids) {
             const long long t = tok.integer();
             const auto it = node_index.find(t);
-            if (it == node_index.end()) tok.fail("element refers to undefined node " + std::to_string(t));
+            if (it == node_index.end())
+              tok.fail("element refers to undefined node " + std::to_string(t));
             id = it->second;
           }
           if (dim < 3) {
@@ -220,19 +237,25 @@ Mesh read_gmsh(std::istream& in, const std::string& source) {
             continue;
           }
           ElementType et;
-          if (type == 4) et = ElementType::Tet4;
-          else if (type == 11) et = ElementType::Tet10;
-          else if (type == 5) et = ElementType::Hex8;
-          else if (type == 17) et = ElementType::Hex20;
-          else tok.fail("volume element type " + std::to_string(type) +
-                        " is not supported (use 4-/10-node tetrahedra or 8-/20-node hexahedra)");
+          if (type == 4)
+            et = ElementType::Tet4;
+          else if (type == 11)
+            et = ElementType::Tet10;
+          else if (type == 5)
+            et = ElementType::Hex8;
+          else if (type == 17)
+            et = ElementType::Hex20;
+          else
+            tok.fail("volume element type " + std::to_string(type) +
+                     " is not supported (use 4-/10-node tetrahedra or 8-/20-node hexahedra)");
           if (have_type && et != mesh.type)
             tok.fail("mixed volume element types are not supported");
           mesh.type = et;
           have_type = true;
           for (int k = 0; k < nn; ++k) {
-            const int g = et == ElementType::Hex20 ? kHex20Perm[k]
-                        : et == ElementType::Tet10 ? kTet10Perm[k] : k;
+            const int g = et == ElementType::Hex20   ? kHex20Perm[k]
+                          : et == ElementType::Tet10 ? kTet10Perm[k]
+                                                     : k;
             mesh.connectivity.push_back(ids[g]);
           }
           mesh.material.push_back(0);
@@ -248,7 +271,8 @@ Mesh read_gmsh(std::istream& in, const std::string& source) {
     }
   }
   if (!have_format) throw InputError(source + ": not a Gmsh MSH file (no $MeshFormat)");
-  if (!have_elements || !have_type) throw InputError(source + ": no volume elements (tetrahedra or hexahedra)");
+  if (!have_elements || !have_type)
+    throw InputError(source + ": no volume elements (tetrahedra or hexahedra)");
 
   // Physical groups to node sets; physical surfaces also to face sets by matching corner nodes.
   auto group_name = [&](int dim, int tag) {
@@ -283,7 +307,8 @@ Mesh read_gmsh(std::istream& in, const std::string& source) {
       mesh.face_sets[name].push_back(face->second);
     }
   }
-  for (auto& [name, nodes] : node_sets) mesh.node_sets[name] = std::vector<int>(nodes.begin(), nodes.end());
+  for (auto& [name, nodes] : node_sets)
+    mesh.node_sets[name] = std::vector<int>(nodes.begin(), nodes.end());
   return mesh;
 }
 

@@ -10,7 +10,8 @@ Eigen::Matrix3Xd face_coordinates(const Mesh& mesh, const FaceRef& face) {
   const auto ids = mesh.element(face.element);
   const auto local = face_nodes(mesh.type, face.face);
   Eigen::Matrix3Xd x(3, static_cast<Eigen::Index>(local.size()));
-  for (size_t a = 0; a < local.size(); ++a) x.col(static_cast<Eigen::Index>(a)) = mesh.nodes[ids[local[a]]];
+  for (size_t a = 0; a < local.size(); ++a)
+    x.col(static_cast<Eigen::Index>(a)) = mesh.nodes[ids[local[a]]];
   return x;
 }
 

@@ -27,8 +27,7 @@ Eigen::Matrix<double, 6, 6> elasticity_matrix(const ElasticMaterial& m) {
 double von_mises(const Eigen::Matrix<double, 6, 1>& s) {
   // sigma_v = sqrt(1/2 [(sx-sy)^2 + (sy-sz)^2 + (sz-sx)^2] + 3 (txy^2 + tyz^2 + txz^2))
   const double a = s(0) - s(1), b = s(1) - s(2), c = s(2) - s(0);
-  return std::sqrt(0.5 * (a * a + b * b + c * c) +
-                   3.0 * (s(3) * s(3) + s(4) * s(4) + s(5) * s(5)));
+  return std::sqrt(0.5 * (a * a + b * b + c * c) + 3.0 * (s(3) * s(3) + s(4) * s(4) + s(5) * s(5)));
 }
 
 }  // namespace chutewear::fem

@@ -106,7 +106,8 @@ Mesh generate_plate_mesh(const PlateSpec& spec) {
 
   // 4. Node sets: every face set's nodes, and lines along each side at the bottom, top and the
   //    mid-thickness of the bottom (backing) layer.
-  for (const auto& [name, faces] : mesh.face_sets) mesh.node_sets[name] = face_set_nodes(mesh, faces);
+  for (const auto& [name, faces] : mesh.face_sets)
+    mesh.node_sets[name] = face_set_nodes(mesh, faces);
   const double z_top = zs.back();
   const double z_mid = 0.5 * spec.layers.front().thickness;
   const double tol = 1e-9 * std::max({spec.length, spec.width, z_top});

@@ -18,12 +18,12 @@ struct PlateLayer {
 /// A rectangular plate x in [0, length], y in [0, width], z from 0 (bottom) to the summed layer
 /// thickness (top, the surface the bulk material runs on).
 struct PlateSpec {
-  double length = 1.5;                     ///< m along x, > 0
-  double width = 1.0;                      ///< m along y, > 0
-  int elements_x = 30;                     ///< elements along x, >= 1
-  int elements_y = 20;                     ///< elements along y, >= 1
-  std::vector<PlateLayer> layers = {{}};   ///< backing plate first, then an optional liner
-  ElementType type = ElementType::Hex20;   ///< Hex20 (recommended) or Hex8
+  double length = 1.5;                    ///< m along x, > 0
+  double width = 1.0;                     ///< m along y, > 0
+  int elements_x = 30;                    ///< elements along x, >= 1
+  int elements_y = 20;                    ///< elements along y, >= 1
+  std::vector<PlateLayer> layers = {{}};  ///< backing plate first, then an optional liner
+  ElementType type = ElementType::Hex20;  ///< Hex20 (recommended) or Hex8
 };
 
 /// Builds the mesh. Named sets:
@@ -31,7 +31,8 @@ struct PlateSpec {
 /// - line node sets "<side>.mid" (mid-thickness of the bottom layer, the hinge line of a simply
 ///   supported edge), "<side>.bottom" and "<side>.top" for each side, where they hold nodes;
 /// - node set "all" (every node).
-/// Throws chutewear::InputError on a non-positive size or count, or a type that is not a hexahedron.
+/// Throws chutewear::InputError on a non-positive size or count, or a type that is not a
+/// hexahedron.
 Mesh generate_plate_mesh(const PlateSpec& spec);
 
 }  // namespace chutewear::fem

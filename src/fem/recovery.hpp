@@ -32,16 +32,16 @@ NodalFields recover_fields(const Mesh& mesh, std::span<const ElasticMaterial> ma
 
 /// A maximum and where it is.
 struct Extreme {
-  double value = 0;                                ///< the maximum
-  int node = -1;                                   ///< node index
+  double value = 0;                                    ///< the maximum
+  int node = -1;                                       ///< node index
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< node coordinates, m
 };
 
 /// Largest displacement magnitude, largest |u_z| and largest nodal von Mises stress.
 struct FieldExtremes {
-  Extreme displacement;     ///< max |u|, m
-  Extreme displacement_z;   ///< max |u_z|, m (value keeps its sign)
-  Extreme von_mises;        ///< max von Mises, Pa
+  Extreme displacement;    ///< max |u|, m
+  Extreme displacement_z;  ///< max |u_z|, m (value keeps its sign)
+  Extreme von_mises;       ///< max von Mises, Pa
 };
 
 /// Finds the extremes of the nodal fields.

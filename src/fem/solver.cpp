@@ -11,8 +11,8 @@
 #endif
 
 #include <chrono>
-#include <numeric>
 #include <cmath>
+#include <numeric>
 #include <sstream>
 
 namespace chutewear::fem {
@@ -32,8 +32,8 @@ constexpr double kSingularPivotRatio = 1e-13;
 
 [[noreturn]] void throw_singular(double ratio, int fixed_dofs) {
   std::ostringstream msg;
-  msg << "the stiffness matrix is singular (smallest/largest pivot " << ratio
-      << "): the supports (" << fixed_dofs
+  msg << "the stiffness matrix is singular (smallest/largest pivot " << ratio << "): the supports ("
+      << fixed_dofs
       << " fixed DOFs) do not stop every rigid-body motion or mechanism; add or extend supports";
   throw InputError(msg.str());
 }
@@ -281,7 +281,8 @@ StaticSolver::StaticSolver(const Mesh& mesh, std::span<const ElasticMaterial> ma
       factor_ = std::make_unique<LdltFactorisation>(kff, report_);
 #else
     if (kind == SolverKind::Cholmod)
-      throw InputError("solver 'cholmod' is not available in this build (CHOLMOD not found); use 'ldlt'");
+      throw InputError(
+          "solver 'cholmod' is not available in this build (CHOLMOD not found); use 'ldlt'");
     factor_ = std::make_unique<LdltFactorisation>(kff, report_);
 #endif
     if (!(report_.pivot_ratio > kSingularPivotRatio))

@@ -75,9 +75,9 @@ class StaticSolver {
 
  private:
   SparseMatrix k_;
-  std::vector<int> free_dofs_;       // free DOF index -> global DOF
-  Eigen::VectorXd prescribed_;       // full-length vector: prescribed values, zero elsewhere
-  Eigen::VectorXd k_prescribed_;     // K * prescribed_
+  std::vector<int> free_dofs_;    // free DOF index -> global DOF
+  Eigen::VectorXd prescribed_;    // full-length vector: prescribed values, zero elsewhere
+  Eigen::VectorXd k_prescribed_;  // K * prescribed_
   std::unique_ptr<Factorisation> factor_;
   SolverReport report_;
   double last_solve_seconds_ = 0;

@@ -31,7 +31,8 @@ class FaceLocator {
       const auto ids = mesh.element(f.element);
       const auto local = face_nodes(mesh.type, f.face);
       Eigen::Matrix3Xd x(3, static_cast<Eigen::Index>(local.size()));
-      for (size_t a = 0; a < local.size(); ++a) x.col(static_cast<Eigen::Index>(a)) = mesh.nodes[ids[local[a]]];
+      for (size_t a = 0; a < local.size(); ++a)
+        x.col(static_cast<Eigen::Index>(a)) = mesh.nodes[ids[local[a]]];
       std::vector<int> nodes;
       for (int l : local) nodes.push_back(ids[l]);
       node_ids_.push_back(std::move(nodes));
@@ -55,7 +56,8 @@ class FaceLocator {
       const auto b = cell_of(hi_[i] + Eigen::Vector3d::Constant(margin_));
       for (long long z = a[2]; z <= b[2]; ++z)
         for (long long y = a[1]; y <= b[1]; ++y)
-          for (long long x = a[0]; x <= b[0]; ++x) grid_[key({x, y, z})].push_back(static_cast<int>(i));
+          for (long long x = a[0]; x <= b[0]; ++x)
+            grid_[key({x, y, z})].push_back(static_cast<int>(i));
     }
   }
 
@@ -146,9 +148,8 @@ TriangleMapReport add_triangle_loads(const Mesh& mesh, const std::vector<FaceRef
   Eigen::VectorXd n;
   Eigen::MatrixXd dn;
   // Sub-triangle 3-point rule (degree 2), barycentric points, equal weights.
-  const double bary[3][3] = {{2.0 / 3, 1.0 / 6, 1.0 / 6},
-                             {1.0 / 6, 2.0 / 3, 1.0 / 6},
-                             {1.0 / 6, 1.0 / 6, 2.0 / 3}};
+  const double bary[3][3] = {
+      {2.0 / 3, 1.0 / 6, 1.0 / 6}, {1.0 / 6, 2.0 / 3, 1.0 / 6}, {1.0 / 6, 1.0 / 6, 2.0 / 3}};
   for (size_t i = 0; i < loads.triangles.size(); ++i) {
     const auto& v = loads.triangles[i];
     const Eigen::Vector3d& force = loads.force[i];
@@ -158,12 +159,16 @@ TriangleMapReport add_triangle_loads(const Mesh& mesh, const std::vector<FaceRef
     if (force.isZero(0.0)) continue;
     const double longest =
         std::max({(v[1] - v[0]).norm(), (v[2] - v[1]).norm(), (v[0] - v[2]).norm()});
-    const int k = std::clamp(static_cast<int>(std::ceil(longest / (0.5 * locator.min_face_size()))), 1, 64);
+    const int k =
+        std::clamp(static_cast<int>(std::ceil(longest / (0.5 * locator.min_face_size()))), 1, 64);
     // Sub-triangles of the regular k x k split in barycentric steps (a, b): "up" triangles
     // (a,b),(a+1,b),(a,b+1) and "down" triangles (a+1,b),(a+1,b+1),(a,b+1); all have area A/k^2.
     const double w = 1.0 / (3.0 * k * k);
-    auto point = [&](double a, double b) { return v[0] + (a / k) * (v[1] - v[0]) + (b / k) * (v[2] - v[0]); };
-    auto add_sub = [&](const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2) {
+    auto point = [&](double a, double b) {
+      return v[0] + (a / k) * (v[1] - v[0]) + (b / k) * (v[2] - v[0]);
+    };
+    auto add_sub = [&](const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                       const Eigen::Vector3d& p2) {
       for (const auto& l : bary) {
         const Eigen::Vector3d p = l[0] * p0 + l[1] * p1 + l[2] * p2;
         const FaceHit hit = locator.closest(p);

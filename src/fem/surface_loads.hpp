@@ -21,9 +21,9 @@ struct SurfaceTriangleLoads {
 
 /// What the mapping did.
 struct TriangleMapReport {
-  int triangles = 0;          ///< triangles mapped
-  int points = 0;             ///< quadrature points used
-  double max_distance = 0;    ///< largest distance from a triangle point to the FEM surface, m
+  int triangles = 0;        ///< triangles mapped
+  int points = 0;           ///< quadrature points used
+  double max_distance = 0;  ///< largest distance from a triangle point to the FEM surface, m
 };
 
 /// Adds the consistent nodal forces of the triangle loads to f (size 3 n). Each triangle's force

@@ -6,8 +6,8 @@
 #include "fem/plate_mesh.hpp"
 #include "fem/solver.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 #include <random>
 
@@ -99,12 +99,14 @@ TEST_P(EveryElement, ReproducesConstantStrainExactly) {
       for (int c = 0; c < 3; ++c) bc.prescribe(static_cast<int>(n), c, exact(mesh.nodes[n])(c));
   const std::vector<ElasticMaterial> materials = {ElasticMaterial{}};
   StaticSolver solver(mesh, materials, bc);
-  const Eigen::VectorXd u = solver.solve(Eigen::VectorXd::Zero(3 * static_cast<Eigen::Index>(mesh.nodes.size())));
+  const Eigen::VectorXd u =
+      solver.solve(Eigen::VectorXd::Zero(3 * static_cast<Eigen::Index>(mesh.nodes.size())));
   // Tolerance: the system is solved in double precision with cond(K) of about 1e6 for this
   // patch, so 1e-9 relative to the displacement scale is several digits above round-off.
   const double scale = grad.norm() * 0.3;
   for (size_t n = 0; n < mesh.nodes.size(); ++n)
-    EXPECT_LT((u.segment<3>(3 * static_cast<Eigen::Index>(n)) - exact(mesh.nodes[n])).norm(), 1e-9 * scale);
+    EXPECT_LT((u.segment<3>(3 * static_cast<Eigen::Index>(n)) - exact(mesh.nodes[n])).norm(),
+              1e-9 * scale);
   Voigt strain_exact;
   strain_exact << grad(0, 0), grad(1, 1), grad(2, 2), grad(0, 1) + grad(1, 0),
       grad(1, 2) + grad(2, 1), grad(0, 2) + grad(2, 0);

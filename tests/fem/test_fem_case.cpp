@@ -34,7 +34,8 @@ class FemCaseTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("chutewear_fem_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("chutewear_fem_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -65,25 +66,33 @@ TEST_F(FemCaseTest, BadValuesNameFileLineKeyAndValue) {
   const std::string file = (dir_ / "plate.yaml").string();
   EXPECT_EQ(error_of(replace(kGoodCase, "thickness: 0.01", "thickness: -0.01")),
             file + ":5: plate.thickness: must be > 0, got '-0.01'");
-  EXPECT_NE(error_of(replace(kGoodCase, "thickness:", "thikness:")).find(":5: plate.thikness: unknown key"),
+  EXPECT_NE(error_of(replace(kGoodCase, "thickness:", "thikness:"))
+                .find(":5: plate.thikness: unknown key"),
             std::string::npos);
   EXPECT_NE(error_of(replace(kGoodCase, "[24, 16, 2]", "[24, x, 2]"))
                 .find(":6: plate.elements[1]: expected a non-negative integer, got 'x'"),
             std::string::npos);
-  EXPECT_NE(error_of(replace(kGoodCase, "[24, 16, 2]", "[24, 16, 0]")).find("plate.elements[2]: must be an integer from 1"),
+  EXPECT_NE(error_of(replace(kGoodCase, "[24, 16, 2]", "[24, 16, 0]"))
+                .find("plate.elements[2]: must be an integer from 1"),
             std::string::npos);
-  EXPECT_NE(error_of(replace(kGoodCase, "value: 1000.0", "value: lots")).find("loads[0].value: expected a number"),
+  EXPECT_NE(error_of(replace(kGoodCase, "value: 1000.0", "value: lots"))
+                .find("loads[0].value: expected a number"),
             std::string::npos);
-  EXPECT_NE(error_of(replace(kGoodCase, "y_max]", "y_mx]")).find("supports[0].set[3]: no node set 'y_mx'"),
+  EXPECT_NE(error_of(replace(kGoodCase, "y_max]", "y_mx]"))
+                .find("supports[0].set[3]: no node set 'y_mx'"),
             std::string::npos);
-  EXPECT_NE(error_of(replace(kGoodCase, "type: clamped", "type: glued")).find("supports[0].type: unknown support type 'glued'"),
+  EXPECT_NE(error_of(replace(kGoodCase, "type: clamped", "type: glued"))
+                .find("supports[0].type: unknown support type 'glued'"),
             std::string::npos);
-  EXPECT_NE(error_of(std::string(kGoodCase).substr(0, std::string(kGoodCase).find("loads:"))).find("loads: required key is missing"),
+  EXPECT_NE(error_of(std::string(kGoodCase).substr(0, std::string(kGoodCase).find("loads:")))
+                .find("loads: required key is missing"),
             std::string::npos);
-  EXPECT_NE(error_of(std::string(kGoodCase) + "materials:\n  - {name: soft, youngs_modulus: 1e9, poisson_ratio: 0.5}\n")
+  EXPECT_NE(error_of(std::string(kGoodCase) +
+                     "materials:\n  - {name: soft, youngs_modulus: 1e9, poisson_ratio: 0.5}\n")
                 .find("materials[0].poisson_ratio: must be in (-1, 0.5), got '0.5'"),
             std::string::npos);
-  EXPECT_NE(error_of(replace(kGoodCase, "  elements: [24, 16, 2]\n", "  elements: [24, 16, 2]\n  material: unobtainium\n"))
+  EXPECT_NE(error_of(replace(kGoodCase, "  elements: [24, 16, 2]\n",
+                             "  elements: [24, 16, 2]\n  material: unobtainium\n"))
                 .find("plate.material: unknown material 'unobtainium'"),
             std::string::npos);
 }
@@ -112,17 +121,20 @@ TEST_F(FemCaseTest, CommandWritesVtuAndSummaryThatReadBack) {
   const double d = 206e9 * 1e-6 / (12 * 0.91);
   const double w = std::abs(s["max"]["displacement_z_m"]["value"].get<double>());
   EXPECT_NEAR(w / (0.00220 * 1000 * std::pow(0.4, 4) / d), 1.0, 0.02);
-  const std::string vtk = run_python("/usr/bin/python3 " CHUTEWEAR_FEM_TEST_DIR "/read_vtu.py " + out + "/fem.vtu");
+  const std::string vtk =
+      run_python("/usr/bin/python3 " CHUTEWEAR_FEM_TEST_DIR "/read_vtu.py " + out + "/fem.vtu");
   if (vtk.empty()) GTEST_SKIP() << "python3-vtk9 not available";
   EXPECT_NE(vtk.find("cells 768 points"), std::string::npos) << vtk;
-  EXPECT_NE(vtk.find("type 25 fields displacement,strain,stress,von_mises"), std::string::npos) << vtk;
+  EXPECT_NE(vtk.find("type 25 fields displacement,strain,stress,von_mises"), std::string::npos)
+      << vtk;
   const double vm_vtk = std::stod(vtk.substr(vtk.find("max_vm ") + 7));
   EXPECT_NEAR(vm_vtk, s["max"]["von_mises_Pa"]["value"].get<double>(), 1e-6 * vm_vtk);
 }
 
 TEST_F(FemCaseTest, NothingIsWrittenOnBadInputOrMissingSupports) {
   const std::string out = (dir_ / "out").string();
-  EXPECT_EQ(app::run_fem_command(write("bad.yaml", replace(kGoodCase, "0.6", "-0.6")), out, true), 2);
+  EXPECT_EQ(app::run_fem_command(write("bad.yaml", replace(kGoodCase, "0.6", "-0.6")), out, true),
+            2);
   EXPECT_FALSE(fs::exists(out));
   // One hinge line only: the plate can rotate about it.
   const std::string hinge = replace(kGoodCase, "{type: clamped, set: [x_min, x_max, y_min, y_max]}",
@@ -138,15 +150,15 @@ TEST_F(FemCaseTest, TriangleForcesFromCsvMatchTheirTotal) {
         "# x1,y1,z1,x2,y2,z2,x3,y3,z3,fx,fy,fz\n"
         "0.1,0.1,0.01, 0.3,0.1,0.01, 0.3,0.3,0.01, 1.0,2.0,-50.0\n"
         "0.1,0.1,0.01, 0.3,0.3,0.01, 0.1,0.3,0.01, 0.0,0.0,-25.0\n");
-  const std::string text =
-      replace(kGoodCase, "  - {type: pressure, set: top, value: 1000.0}",
-              "  - {type: triangle_forces, file: loads.csv, set: top}");
+  const std::string text = replace(kGoodCase, "  - {type: pressure, set: top, value: 1000.0}",
+                                   "  - {type: triangle_forces, file: loads.csv, set: top}");
   const FemCase c = read_fem_case(write("plate.yaml", text));
   const Eigen::Vector3d total = c.load.reshaped(3, c.load.size() / 3).rowwise().sum();
   EXPECT_LT((total - Eigen::Vector3d(1.0, 2.0, -75.0)).norm(), 1e-12);
   write("broken.csv", "0.1,0.1,0.01,0.3\n");
-  EXPECT_NE(error_of(replace(text, "loads.csv", "broken.csv")).find("broken.csv:1: expected 12 values"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(replace(text, "loads.csv", "broken.csv")).find("broken.csv:1: expected 12 values"),
+      std::string::npos);
 }
 
 TEST_F(FemCaseTest, BundledPlateCaseRuns) {

@@ -28,7 +28,8 @@ void expect_vtk_mid_nodes(const Mesh& mesh) {
       for (int a = 0; a < corners; ++a)
         for (int b = a + 1; b < corners; ++b)
           if (((natural[a] + natural[b]) / 2 - natural[m]).norm() < 1e-12) {
-            EXPECT_LT((mesh.nodes[ids[m]] - (mesh.nodes[ids[a]] + mesh.nodes[ids[b]]) / 2).norm(), 1e-12)
+            EXPECT_LT((mesh.nodes[ids[m]] - (mesh.nodes[ids[a]] + mesh.nodes[ids[b]]) / 2).norm(),
+                      1e-12)
                 << "element " << e << " node " << m;
             ++found;
           }
@@ -40,8 +41,8 @@ void expect_vtk_mid_nodes(const Mesh& mesh) {
 // Uniaxial stress along `axis`: the loaded face set carries tension s, the fixed face set is
 // held along the axis only, and three nodes of it stop the rigid motions without restraining
 // Poisson contraction. Linear displacement fields are exact in these elements.
-void expect_uniaxial(const Mesh& mesh, const std::string& fixed, const std::string& loaded, int axis,
-                     double length) {
+void expect_uniaxial(const Mesh& mesh, const std::string& fixed, const std::string& loaded,
+                     int axis, double length) {
   const ElasticMaterial steel;
   const std::vector<ElasticMaterial> materials = {steel};
   Constraints bc;
@@ -56,7 +57,8 @@ void expect_uniaxial(const Mesh& mesh, const std::string& fixed, const std::stri
   for (int n : face)
     if ((mesh.nodes[n] - mesh.nodes[a]).norm() > (mesh.nodes[b] - mesh.nodes[a]).norm()) b = n;
   const Eigen::Vector3d d = mesh.nodes[b] - mesh.nodes[a];
-  const int c = std::abs(d((axis + 1) % 3)) > std::abs(d((axis + 2) % 3)) ? (axis + 2) % 3 : (axis + 1) % 3;
+  const int c =
+      std::abs(d((axis + 1) % 3)) > std::abs(d((axis + 2) % 3)) ? (axis + 2) % 3 : (axis + 1) % 3;
   bc.prescribe(b, c, 0.0);
   StaticSolver solver(mesh, materials, bc);
   Eigen::VectorXd f = Eigen::VectorXd::Zero(3 * static_cast<Eigen::Index>(mesh.nodes.size()));

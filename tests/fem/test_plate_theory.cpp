@@ -61,14 +61,16 @@ double plate_alpha(const PlateCase& c, int per_metre, int through) {
 // deflection, and the quoted alphas are good to 0.3 % (C7), so a 2 % band leaves the mesh's
 // own discretisation error (measured 0.1-0.5 %, docs/validation-fem.md) well inside.
 TEST(PlateTheory, SimplySupportedUniformPressureMatchesKirchhoff) {
-  for (const PlateCase& c : {PlateCase{1.0, 1.5, false, 0.007724}, PlateCase{1.0, 1.0, false, 0.004062}}) {
+  for (const PlateCase& c :
+       {PlateCase{1.0, 1.5, false, 0.007724}, PlateCase{1.0, 1.0, false, 0.004062}}) {
     const double alpha = plate_alpha(c, 20, 2);
     EXPECT_NEAR(alpha / c.alpha, 1.0, 0.02) << "b/a = " << c.b / c.a << " alpha = " << alpha;
   }
 }
 
 TEST(PlateTheory, ClampedUniformPressureMatchesKirchhoff) {
-  for (const PlateCase& c : {PlateCase{1.0, 1.5, true, 0.00220}, PlateCase{1.0, 1.0, true, 0.001265}}) {
+  for (const PlateCase& c :
+       {PlateCase{1.0, 1.5, true, 0.00220}, PlateCase{1.0, 1.0, true, 0.001265}}) {
     const double alpha = plate_alpha(c, 20, 2);
     EXPECT_NEAR(alpha / c.alpha, 1.0, 0.02) << "b/a = " << c.b / c.a << " alpha = " << alpha;
   }
@@ -82,7 +84,8 @@ namespace {
 
 // Tip deflection of a cantilever (clamped at x = 0: every node of the end face fixed) under a
 // transverse tip force P spread uniformly over the free end face.
-double cantilever_tip(double length, double width, double height, int nx, int ny, int nz, double p) {
+double cantilever_tip(double length, double width, double height, int nx, int ny, int nz,
+                      double p) {
   PlateSpec spec;
   spec.length = length;
   spec.width = width;

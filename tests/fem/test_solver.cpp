@@ -54,7 +54,8 @@ TEST(Solver, ReusedFactorisationMatchesAFreshSolve) {
 TEST(Solver, CholmodAndLdltAgree) {
   const Mesh mesh = small_plate();
   Constraints bc;
-  for (const char* s : {"x_min.mid", "x_max.mid", "y_min.mid", "y_max.mid"}) bc.fix(mesh.node_sets.at(s));
+  for (const char* s : {"x_min.mid", "x_max.mid", "y_min.mid", "y_max.mid"})
+    bc.fix(mesh.node_sets.at(s));
   const Eigen::VectorXd f = pressure(mesh, 1000.0);
   StaticSolver ldlt(mesh, kMaterials, bc, SolverKind::Ldlt);
   const Eigen::VectorXd u_ldlt = ldlt.solve(f);

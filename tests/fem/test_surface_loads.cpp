@@ -5,8 +5,8 @@
 #include "fem/plate_mesh.hpp"
 #include "fem/surface_loads.hpp"
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <random>
 
