@@ -18,23 +18,29 @@ namespace {
 constexpr char kMagic[8] = "CHWCKPT";
 constexpr std::uint32_t kVersion = 1;
 
+// Writes fields as raw bytes. The overloads mirror Reader's, so one field list (fields()
+// below) defines the format for both directions.
 class Writer {
  public:
   template <class T>
-  void pod(const T& v) {
+  void operator()(const T& v) {
     static_assert(std::is_trivially_copyable_v<T>);
     out_.write(reinterpret_cast<const char*>(&v), sizeof v);
   }
   template <class T>
-  void vec(const std::vector<T>& v) {
+  void operator()(const std::vector<T>& v) {
     static_assert(std::is_trivially_copyable_v<T>);
-    pod(static_cast<std::uint64_t>(v.size()));
+    (*this)(static_cast<std::uint64_t>(v.size()));
     out_.write(reinterpret_cast<const char*>(v.data()),
                static_cast<std::streamsize>(v.size() * sizeof(T)));
   }
-  void str(const std::string& s) {
-    pod(static_cast<std::uint64_t>(s.size()));
-    out_ << s;
+  void operator()(const PvdSeries::Frames& frames) {
+    (*this)(static_cast<std::uint64_t>(frames.size()));
+    for (const auto& [t, f] : frames) {
+      (*this)(t);
+      (*this)(static_cast<std::uint64_t>(f.size()));
+      out_ << f;
+    }
   }
   std::string bytes() const { return out_.str(); }
 
@@ -46,25 +52,21 @@ class Reader {
  public:
   Reader(std::string bytes, std::string path) : bytes_(std::move(bytes)), path_(std::move(path)) {}
   template <class T>
-  T pod() {
-    T v;
+  void operator()(T& v) {
     take(&v, sizeof v);
-    return v;
   }
   template <class T>
-  std::vector<T> vec() {
-    const auto n = pod<std::uint64_t>();
-    if (n > (bytes_.size() - at_) / sizeof(T)) truncated();
-    std::vector<T> v(n);
-    take(v.data(), n * sizeof(T));
-    return v;
+  void operator()(std::vector<T>& v) {
+    v.resize(count(sizeof(T)));
+    take(v.data(), v.size() * sizeof(T));
   }
-  std::string str() {
-    const auto n = pod<std::uint64_t>();
-    if (n > bytes_.size() - at_) truncated();
-    std::string s = bytes_.substr(at_, n);
-    at_ += n;
-    return s;
+  void operator()(PvdSeries::Frames& frames) {
+    frames.resize(count(sizeof(double) + sizeof(std::uint64_t)));
+    for (auto& [t, f] : frames) {
+      (*this)(t);
+      f.resize(count(1));
+      take(f.data(), f.size());
+    }
   }
   bool at_end() const { return at_ == bytes_.size(); }
   [[noreturn]] void truncated() const {
@@ -72,6 +74,13 @@ class Reader {
   }
 
  private:
+  // Reads an element count and checks that that many elements of `size` bytes can follow.
+  std::size_t count(std::size_t size) {
+    std::uint64_t n = 0;
+    (*this)(n);
+    if (n > (bytes_.size() - at_) / size) truncated();
+    return static_cast<std::size_t>(n);
+  }
   void take(void* dst, std::size_t n) {
     if (n > bytes_.size() - at_) truncated();
     std::memcpy(dst, bytes_.data() + at_, n);
@@ -81,6 +90,39 @@ class Reader {
   std::string path_;
   std::size_t at_ = 0;
 };
+
+// The format: every field of a checkpoint in order (after the magic and the version).
+template <class Archive, class C>
+void fields(Archive& a, C& c) {
+  a(c.case_fingerprint);
+  a(c.dt);
+  auto& p = c.particles;
+  a(p.id);
+  a(p.x);
+  a(p.v);
+  a(p.omega);
+  a(p.force);
+  a(p.torque);
+  a(p.radius);
+  a(p.mass);
+  a(p.inv_mass);
+  a(p.inv_inertia);
+  a(p.material);
+  auto& s = c.solver;
+  a(s.time);
+  a(s.steps);
+  a(s.rebuilds);
+  a(s.counts);
+  a(s.pair_touching);
+  a(s.pair_history);
+  a(s.pair_share);
+  a(s.wall_touching);
+  a(s.wall_history);
+  a(c.neighbor_positions);
+  a(c.frames_written);
+  a(c.rows_written);
+  a(c.pvd_frames);
+}
 
 }  // namespace
 
@@ -92,40 +134,9 @@ std::uint64_t fingerprint(const std::string& text) {
 
 void write_checkpoint(const std::string& path, const Checkpoint& c) {
   Writer w;
-  w.pod(kMagic);
-  w.pod(kVersion);
-  w.pod(c.case_fingerprint);
-  w.pod(c.dt);
-  const Particles& p = c.particles;
-  w.vec(p.id);
-  w.vec(p.x);
-  w.vec(p.v);
-  w.vec(p.omega);
-  w.vec(p.force);
-  w.vec(p.torque);
-  w.vec(p.radius);
-  w.vec(p.mass);
-  w.vec(p.inv_mass);
-  w.vec(p.inv_inertia);
-  w.vec(p.material);
-  const SolverState& s = c.solver;
-  w.pod(s.time);
-  w.pod(s.steps);
-  w.pod(s.rebuilds);
-  w.pod(s.counts);
-  w.vec(s.pair_touching);
-  w.vec(s.pair_history);
-  w.vec(s.pair_share);
-  w.vec(s.wall_touching);
-  w.vec(s.wall_history);
-  w.vec(c.neighbor_positions);
-  w.pod(c.frames_written);
-  w.pod(c.rows_written);
-  w.pod(static_cast<std::uint64_t>(c.pvd_frames.size()));
-  for (const auto& [t, f] : c.pvd_frames) {
-    w.pod(t);
-    w.str(f);
-  }
+  w(kMagic);
+  w(kVersion);
+  fields(w, c);
   write_file_atomically(path, w.bytes());
 }
 
@@ -135,50 +146,22 @@ Checkpoint read_checkpoint(const std::string& path) {
   std::stringstream buf;
   buf << in.rdbuf();
   Reader r(buf.str(), path);
-  char magic[8];
-  std::memcpy(magic, r.pod<std::array<char, 8>>().data(), 8);
-  if (std::memcmp(magic, kMagic, 8) != 0) throw InputError(path + ": not a chutewear checkpoint");
-  if (r.pod<std::uint32_t>() != kVersion)
+  std::array<char, sizeof kMagic> magic{};
+  r(magic);
+  if (std::memcmp(magic.data(), kMagic, sizeof kMagic) != 0)
+    throw InputError(path + ": not a chutewear checkpoint");
+  std::uint32_t version = 0;
+  r(version);
+  if (version != kVersion)
     throw InputError(path + ": checkpoint of another format version; rerun from the start");
   Checkpoint c;
-  c.case_fingerprint = r.pod<std::uint64_t>();
-  c.dt = r.pod<double>();
-  Particles& p = c.particles;
-  p.id = r.vec<ParticleId>();
-  p.x = r.vec<Vec3>();
-  p.v = r.vec<Vec3>();
-  p.omega = r.vec<Vec3>();
-  p.force = r.vec<Vec3>();
-  p.torque = r.vec<Vec3>();
-  p.radius = r.vec<double>();
-  p.mass = r.vec<double>();
-  p.inv_mass = r.vec<double>();
-  p.inv_inertia = r.vec<double>();
-  p.material = r.vec<MaterialId>();
-  SolverState& s = c.solver;
-  s.time = r.pod<double>();
-  s.steps = r.pod<std::uint64_t>();
-  s.rebuilds = r.pod<std::uint64_t>();
-  s.counts = r.pod<ContactCounts>();
-  s.pair_touching = r.vec<std::uint8_t>();
-  s.pair_history = r.vec<ContactHistory>();
-  s.pair_share = r.vec<PartnerShare>();
-  s.wall_touching = r.vec<std::uint8_t>();
-  s.wall_history = r.vec<ContactHistory>();
-  c.neighbor_positions = r.vec<Vec3>();
-  c.frames_written = r.pod<std::uint64_t>();
-  c.rows_written = r.pod<std::uint64_t>();
-  const auto frames = r.pod<std::uint64_t>();
-  for (std::uint64_t k = 0; k < frames; ++k) {
-    const double t = r.pod<double>();
-    c.pvd_frames.emplace_back(t, r.str());
-  }
+  fields(r, c);
   if (!r.at_end()) r.truncated();
-  const std::size_t n = p.x.size();
+  const Particles& p = c.particles;
   for (std::size_t size : {p.id.size(), p.v.size(), p.omega.size(), p.force.size(),
                            p.torque.size(), p.radius.size(), p.mass.size(), p.inv_mass.size(),
                            p.inv_inertia.size(), p.material.size()})
-    if (size != n) r.truncated();
+    if (size != p.x.size()) r.truncated();
   return c;
 }
 
