@@ -82,6 +82,7 @@ class Reader {
     return static_cast<std::size_t>(n);
   }
   void take(void* dst, std::size_t n) {
+    if (n == 0) return;  // an empty vector's data() may be null, which memcpy must not get
     if (n > bytes_.size() - at_) truncated();
     std::memcpy(dst, bytes_.data() + at_, n);
     at_ += n;
