@@ -7,7 +7,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libyaml-cpp-dev libeigen3-dev libcli11-dev nlohmann-json3-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libsuitesparse-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libsuitesparse-dev libopenblas0-pthread
   python3 python3-vtk9
 )
 # Peers used only by bench/ (not needed to build or test).

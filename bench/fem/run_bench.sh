@@ -13,7 +13,7 @@ meshes=("$@")
 bench=${FEM_BENCH:-$build/tests/fem/fem_bench}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-export OMP_NUM_THREADS=1 CCX_NPROC_STIFFNESS=1 CCX_NPROC_EQUATION_SOLVER=1
+export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 CCX_NPROC_STIFFNESS=1 CCX_NPROC_EQUATION_SOLVER=1
 for m in "${meshes[@]}"; do
   read -r nx ny nz <<<"$m"
   echo "== mesh $nx x $ny x $nz hex20"
