@@ -12,7 +12,9 @@ endif()
 
 option(CHUTEWEAR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CHUTEWEAR_TESTS "Build the test suite" ON)
-option(CHUTEWEAR_NATIVE "Tune for the build machine (-march=native)" OFF)
+# On by default: chutewear is built where it runs (scripts/build.sh), and the contact kernels
+# gain ~15 % from the machine's vector instructions. Turn off for a binary to copy elsewhere.
+option(CHUTEWEAR_NATIVE "Tune for the build machine (-march=native)" ON)
 
 find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

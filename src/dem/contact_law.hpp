@@ -24,6 +24,8 @@ struct ContactFrame {
   Vec3 v_rel;                    ///< velocity of i's material point at the contact minus j's [m/s]
   Vec3 omega_i;                  ///< angular velocity of i [rad/s]
   Vec3 omega_j;                  ///< angular velocity of j (wall: its rotation rate) [rad/s]
+  Vec3 spin_axis_i;              ///< ω_i/|ω_i|, zero when not spinning (constant-torque model)
+  Vec3 spin_axis_j;              ///< same for j (walls: zero)
   double rolling_inertia = 0.0;  ///< I_r [kg·m²], used by the EPSD model only
 };
 
@@ -57,6 +59,7 @@ struct ContactOptions {
 /// No rolling resistance.
 struct NoRolling {
   static constexpr bool needs_inertia = false;
+  static constexpr bool needs_spin_axis = false;
   void apply(const ContactFrame&, const PairCoefficients&, double, double, double, double,
              ContactHistory&, ContactResult&) const {}
 };
@@ -67,13 +70,12 @@ struct NoRolling {
 /// damping noise), as LIGGGHTS' CDT does.
 struct ConstantTorqueRolling {
   static constexpr bool needs_inertia = false;
+  static constexpr bool needs_spin_axis = true;  // the caller fills spin_axis_i/j once per body
   void apply(const ContactFrame& c, const PairCoefficients& p, double fn_elastic, double, double,
              double, ContactHistory&, ContactResult& r) const {
     const double magnitude = p.mu_r * fn_elastic;
-    const double wi = norm(c.omega_i);
-    if (wi > 0.0) r.torque_i -= (magnitude * c.lever_i / wi) * c.omega_i;
-    const double wj = norm(c.omega_j);
-    if (c.lever_j > 0.0 && wj > 0.0) r.torque_j -= (magnitude * c.lever_j / wj) * c.omega_j;
+    r.torque_i -= (magnitude * c.lever_i) * c.spin_axis_i;
+    r.torque_j -= (magnitude * c.lever_j) * c.spin_axis_j;
   }
 };
 
@@ -82,6 +84,7 @@ struct ConstantTorqueRolling {
 /// η·2√(Ir kr) only while the spring is not fully mobilised. Torsion about n is removed.
 struct EpsdRolling {
   static constexpr bool needs_inertia = true;
+  static constexpr bool needs_spin_axis = false;
   double damping_ratio = 0.3;  ///< η_r, dimensionless
   void apply(const ContactFrame& c, const PairCoefficients& p, double, double fn_total,
              double kn_secant, double dt, ContactHistory& h, ContactResult& r) const {
@@ -129,7 +132,8 @@ template <class Rolling>
   const double st = 8.0 * p.g_eff * sqrt_rd;
   const double vn = dot(c.v_rel, c.n);
   const double damping_factor = -2.0 * detail::kSqrtFiveSixths * p.beta;  // ≥ 0
-  double fn = fn_elastic - damping_factor * std::sqrt(sn * c.m_eff) * vn;
+  const double sqrt_sn_m = std::sqrt(sn * c.m_eff);
+  double fn = fn_elastic - damping_factor * sqrt_sn_m * vn;
   if (opt.clamp_tension && fn < 0.0) fn = 0.0;
   r.normal_force = fn;
 
@@ -145,7 +149,8 @@ template <class Rolling>
   h.shear += dt * vt;
   // Spring and dashpot act in parallel; the slider caps their sum at μs|Fn| (a strict Coulomb
   // limit). At the cap the spring is reset to the capped force, −Ft/St (PHYSICS.md A4).
-  Vec3 ft = -st * h.shear - (damping_factor * std::sqrt(st * c.m_eff)) * vt;
+  // √(St m*) = √(Sn m*)·√(4G*/E*): one square root less per contact.
+  Vec3 ft = -st * h.shear - (damping_factor * sqrt_sn_m * p.tangential_damping_scale) * vt;
   const double ft_max = p.mu_s * std::abs(fn);
   const double ft_len2 = norm2(ft);
   if (ft_len2 > ft_max * ft_max) {

@@ -25,6 +25,15 @@ double damping_ratio_from_restitution(double restitution) {
   return ln_e / std::sqrt(ln_e * ln_e + std::numbers::pi * std::numbers::pi);
 }
 
+PairCoefficients make_pair_coefficients(double e_eff, double g_eff, const Interaction& in) {
+  return {e_eff,
+          g_eff,
+          damping_ratio_from_restitution(in.restitution),
+          in.sliding_friction,
+          in.rolling_friction,
+          std::sqrt(4.0 * g_eff / e_eff)};
+}
+
 MaterialId MaterialTable::add(Material m) {
   const std::size_t n_old = materials_.size();
   materials_.push_back(std::move(m));
@@ -67,14 +76,11 @@ void MaterialTable::rebuild_pairs() {
   pairs_.assign(n * n, PairCoefficients{});
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = 0; j < n; ++j) {
-      PairCoefficients& p = pairs_[i * n + j];
-      p.e_eff = effective_youngs_modulus(materials_[i], materials_[j]);
-      p.g_eff = effective_shear_modulus(materials_[i], materials_[j]);
-      if (const auto& in = interactions_[i * n + j]) {
-        p.beta = damping_ratio_from_restitution(in->restitution);
-        p.mu_s = in->sliding_friction;
-        p.mu_r = in->rolling_friction;
-      }
+      const auto& in = interactions_[i * n + j];
+      if (!in) continue;  // no contact law for a pair that was not given
+      pairs_[i * n + j] =
+          make_pair_coefficients(effective_youngs_modulus(materials_[i], materials_[j]),
+                                 effective_shear_modulus(materials_[i], materials_[j]), *in);
     }
   }
 }

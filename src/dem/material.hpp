@@ -35,7 +35,12 @@ struct PairCoefficients {
   double beta = 0.0;   ///< β = ln e / √(ln²e + π²) ≤ 0 (PHYSICS.md A3)
   double mu_s = 0.0;   ///< sliding friction
   double mu_r = 0.0;   ///< rolling friction
+  /// √(St/Sn) = √(4G*/E*): turns the normal damping root √(Sn m*) into the tangential one.
+  double tangential_damping_scale = 0.0;
 };
+
+/// The coefficients of a pair from its effective moduli and interaction.
+PairCoefficients make_pair_coefficients(double e_eff, double g_eff, const Interaction& in);
 
 /// E* of a pair (PHYSICS.md A1; EDEM Hertz–Mindlin page).
 double effective_youngs_modulus(const Material& a, const Material& b);

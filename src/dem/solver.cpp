@@ -100,6 +100,15 @@ void Solver::own_contacts(const Rolling& rolling, double dt) {
   const std::size_t n_particles = p.size();
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(n_particles);
   std::uint64_t touching = 0, wall_touching = 0;
+  if constexpr (Rolling::needs_spin_axis) {
+    // One square root per body per step instead of two per contact.
+    spin_axis_.resize(n_particles);
+#pragma omp parallel for schedule(static) if (n > kMinParallel)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      const double w = norm(p.omega[i]);
+      spin_axis_[i] = w > 0.0 ? p.omega[i] * (1.0 / w) : Vec3{};
+    }
+  }
 #pragma omp parallel for schedule(static) reduction(+ : touching, wall_touching) if (n > kMinParallel)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const Vec3 xi = p.x[i];
@@ -131,6 +140,10 @@ void Solver::own_contacts(const Rolling& rolling, double dt) {
       c.lever_j = rj - 0.5 * c.overlap;
       c.omega_i = p.omega[i];
       c.omega_j = p.omega[j];
+      if constexpr (Rolling::needs_spin_axis) {
+        c.spin_axis_i = spin_axis_[i];
+        c.spin_axis_j = spin_axis_[j];
+      }
       c.v_rel = (p.v[i] + cross(c.omega_i, -c.lever_i * c.n)) -
                 (p.v[j] + cross(c.omega_j, c.lever_j * c.n));
       if constexpr (Rolling::needs_inertia) {
@@ -164,6 +177,7 @@ void Solver::own_contacts(const Rolling& rolling, double dt) {
       c.m_eff = p.mass[i];
       c.lever_i = ri - 0.5 * wc.overlap;
       c.omega_i = p.omega[i];
+      if constexpr (Rolling::needs_spin_axis) c.spin_axis_i = spin_axis_[i];
       c.v_rel = p.v[i] + cross(c.omega_i, -c.lever_i * c.n) - wc.wall_velocity;
       if constexpr (Rolling::needs_inertia) c.rolling_inertia = 1.4 * p.mass[i] * ri * ri;
       const ContactResult r = evaluate_contact(c, mt.pair(p.material[i], wall.material), opt,

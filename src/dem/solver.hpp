@@ -82,6 +82,7 @@ class Solver {
   SolverSettings settings_;
   SolverState state_;
   NeighborList list_;
+  std::vector<Vec3> spin_axis_;  // ω/|ω| per particle, refreshed at each force evaluation
 };
 
 }  // namespace chutewear

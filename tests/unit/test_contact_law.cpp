@@ -10,7 +10,7 @@ namespace chutewear {
 namespace {
 
 PairCoefficients pair(double e_eff, double g_eff, double e, double mu_s, double mu_r) {
-  return {e_eff, g_eff, damping_ratio_from_restitution(e), mu_s, mu_r};
+  return make_pair_coefficients(e_eff, g_eff, Interaction{e, mu_s, mu_r});
 }
 
 ContactFrame frame(double overlap) {
@@ -87,6 +87,8 @@ TEST(ContactLaw, ConstantTorqueRollingOpposesOwnSpin) {
   ContactFrame c = frame(1e-5);
   c.omega_i = {0, 3.0, 0};
   c.omega_j = {0, 0, -2.0};
+  c.spin_axis_i = {0, 1, 0};
+  c.spin_axis_j = {0, 0, -1};
   c.lever_j = 0.001;
   const ContactResult r = evaluate_contact(c, p, {}, ConstantTorqueRolling{}, 1e-6, h);
   const double fn = 4.0 / 3.0 * 1e7 * std::sqrt(0.002) * std::pow(1e-5, 1.5);
