@@ -1,3 +1,3 @@
 # SPDX-License-Identifier: MIT
 target_sources(chutewear PRIVATE material.cpp particles.cpp neighbor_list.cpp time_step.cpp
-                                 solver.cpp fill.cpp)
+                                 solver.cpp fill.cpp overlap_check.cpp)

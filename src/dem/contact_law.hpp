@@ -121,9 +121,11 @@ inline constexpr double kSqrtFiveSixths = 0.91287092917527685576;  // √(5/6)
 /// reset to −Ft/St (PHYSICS.md A4). ξt is rotated into the current tangent plane keeping its length
 /// (LAMMPS' choice; plain projection would silently shrink it as the contact rolls).
 template <class Rolling>
-[[gnu::always_inline]] inline ContactResult evaluate_contact(const ContactFrame& c, const PairCoefficients& p,
-                                      const ContactOptions& opt, const Rolling& rolling, double dt,
-                                      ContactHistory& h) {
+[[gnu::always_inline]] inline ContactResult evaluate_contact(const ContactFrame& c,
+                                                             const PairCoefficients& p,
+                                                             const ContactOptions& opt,
+                                                             const Rolling& rolling, double dt,
+                                                             ContactHistory& h) {
   ContactResult r;
   const double sqrt_rd = std::sqrt(c.r_eff * c.overlap);
   const double kn_secant = (4.0 / 3.0) * p.e_eff * sqrt_rd;

@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "dem/neighbor_list.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -96,17 +94,18 @@ void build_neighbor_list(const std::vector<Vec3>& x, const std::vector<double>& 
   const double r_max = *std::max_element(radius.begin(), radius.end());
   const Grid g = make_grid(x, 2.0 * r_max + skin);
 
-  // Step 3: each thread scans a contiguous block of particles and keeps its rows; the blocks
-  // are concatenated in particle order, so the list is the same for any thread count.
-  const int n_threads =
-      static_cast<std::ptrdiff_t>(n) > kMinParallel ? omp_get_max_threads() : 1;
-  std::vector<std::vector<std::uint32_t>> block_partners(n_threads);
-#pragma omp parallel num_threads(n_threads)
-  {
-    const int t = omp_get_thread_num();
-    const int nt = omp_get_num_threads();
-    const std::size_t begin = n * t / nt, end = n * (t + 1) / nt;
-    std::vector<std::uint32_t>& mine = block_partners[t];
+  // Step 3: the particles are cut into fixed blocks, scanned by the threads in any order; each
+  // block keeps its rows, and the blocks are concatenated in particle order, so the list is the
+  // same for any thread count and schedule.
+  const std::size_t block_size = 2048;
+  const std::size_t n_blocks = (n + block_size - 1) / block_size;
+  std::vector<std::vector<std::uint32_t>> block_partners(n_blocks);
+  const std::ptrdiff_t n_blocks_signed = static_cast<std::ptrdiff_t>(n_blocks);
+#pragma omp parallel for schedule(dynamic, 1) if (static_cast <std::ptrdiff_t>(n) > kMinParallel)
+  for (std::ptrdiff_t b = 0; b < n_blocks_signed; ++b) {
+    const std::size_t begin = static_cast<std::size_t>(b) * block_size;
+    const std::size_t end = std::min(n, begin + block_size);
+    std::vector<std::uint32_t>& mine = block_partners[static_cast<std::size_t>(b)];
     mine.reserve((end - begin) * 8);
     for (std::size_t i = begin; i < end; ++i) {
       const std::size_t row_begin = mine.size();

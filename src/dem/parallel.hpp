@@ -11,4 +11,9 @@ namespace chutewear {
 /// it, since every per-particle sum has a fixed order.
 inline constexpr std::ptrdiff_t kMinParallel = 1024;
 
+/// Chunk of particles a thread takes at a time in the contact loops. Contact work is uneven
+/// (a falling cloud lands bottom first, a bed's top layer has few contacts), so those loops
+/// are scheduled dynamically; the results do not depend on the schedule.
+inline constexpr int kParallelChunk = 256;
+
 }  // namespace chutewear

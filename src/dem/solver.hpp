@@ -70,7 +70,6 @@ class Solver {
   const std::vector<Vec3>& neighbor_positions() const { return list_.x_at_build; }
 
  private:
-
   void rebuild_neighbors();
   /// Evaluates all forces; `spring_dt` is the time over which contact springs advance.
   void compute_forces(double spring_dt);

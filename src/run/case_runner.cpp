@@ -8,8 +8,9 @@
 #include <optional>
 #include <sstream>
 
-#include "dem/solver.hpp"
 #include "core/error.hpp"
+#include "dem/overlap_check.hpp"
+#include "dem/solver.hpp"
 #include "io/checkpoint.hpp"
 #include "io/run_outputs.hpp"
 
@@ -43,8 +44,7 @@ Checkpoint load_for_resume(const std::string& dir, Case& c, double dt) {
     throw InputError(checkpoint_path(dir) + ": written for a different version of " + c.file +
                      "; a changed case cannot be resumed, run it afresh");
   if (ck.dt != dt || ck.particles.size() != c.world.particles.size())
-    throw InputError(checkpoint_path(dir) + ": time step or particle count differ from " +
-                     c.file);
+    throw InputError(checkpoint_path(dir) + ": time step or particle count differ from " + c.file);
   c.world.particles = ck.particles;
   return ck;
 }
@@ -68,6 +68,16 @@ nlohmann::json run_case(Case& c, const RunOptions& options, Diagnostics& diag) {
 
   std::optional<Checkpoint> resumed;
   if (options.resume) resumed = load_for_resume(options.out_dir, c, dt);
+  if (!resumed) {
+    const OverlapReport overlaps = find_overlaps(c.world.particles);
+    if (overlaps.pairs > 0) {
+      std::ostringstream msg;
+      msg << c.file << ": " << overlaps.pairs
+          << " pairs of particles overlap at the start (deepest " << 100.0 * overlaps.max_relative
+          << " % of the smaller radius); they will push apart at the first step";
+      diag.warn(msg.str());
+    }
+  }
   std::optional<RunOutputs> out_storage;
   std::optional<Solver> solver_storage;
   if (resumed) {
@@ -77,9 +87,9 @@ nlohmann::json run_case(Case& c, const RunOptions& options, Diagnostics& diag) {
     frames_written = resumed->frames_written;
     rows_written = resumed->rows_written;
     // The next checkpoint is the first one due after the resumed time.
-    checkpoints_written = 1 + static_cast<std::uint64_t>(std::floor(
-                                  (solver_storage->time() + 0.5 * dt) /
-                                  c.outputs.checkpoint_interval));
+    checkpoints_written =
+        1 + static_cast<std::uint64_t>(
+                std::floor((solver_storage->time() + 0.5 * dt) / c.outputs.checkpoint_interval));
   } else {
     out_storage.emplace(options.out_dir, c);
     solver_storage.emplace(c.world, SolverSettings{dt, c.skin});
@@ -100,9 +110,8 @@ nlohmann::json run_case(Case& c, const RunOptions& options, Diagnostics& diag) {
   bool interrupted = false;
   auto progress = [&](Clock::time_point now) {
     if (!options.on_progress) return;
-    options.on_progress({solver.step_count() - first_step, total_steps - first_step,
-                         solver.time(), c.end_time,
-                         std::chrono::duration<double>(now - start).count()});
+    options.on_progress({solver.step_count() - first_step, total_steps - first_step, solver.time(),
+                         c.end_time, std::chrono::duration<double>(now - start).count()});
   };
   while (solver.step_count() < total_steps) {
     if (options.stop && options.stop->load()) {
@@ -139,8 +148,7 @@ nlohmann::json run_case(Case& c, const RunOptions& options, Diagnostics& diag) {
   if (!interrupted) {
     // A last frame and row when end_time is not a multiple of their intervals.
     const double last_frame = static_cast<double>(frames_written - 1) * c.outputs.frame_interval;
-    const double last_row =
-        static_cast<double>(rows_written - 1) * c.outputs.timeseries_interval;
+    const double last_row = static_cast<double>(rows_written - 1) * c.outputs.timeseries_interval;
     if (solver.time() > last_frame + 0.5 * dt) out.write_frame(solver, c.world);
     if (solver.time() > last_row + 0.5 * dt) out.write_timeseries_row(solver, c.world);
   }
