@@ -11,9 +11,8 @@ namespace chutewear {
 /// it, since every per-particle sum has a fixed order.
 inline constexpr std::ptrdiff_t kMinParallel = 1024;
 
-/// Chunk of particles a thread takes at a time in the contact loops. Contact work is uneven
-/// (a falling cloud lands bottom first, a bed's top layer has few contacts), so those loops
-/// are scheduled dynamically; the results do not depend on the schedule.
-inline constexpr int kParallelChunk = 256;
+// The particle loops are scheduled statically on purpose: each thread then keeps the same
+// particles' data in its cache through every loop of a step. Dynamic scheduling balanced the
+// uneven contact work better but ran 10–15 % slower on 2 threads (docs/performance.md).
 
 }  // namespace chutewear

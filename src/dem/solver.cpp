@@ -108,7 +108,7 @@ void Solver::own_contacts(const Rolling& rolling, double dt) {
       spin_axis_[i] = w > 0.0 ? p.omega[i] * (1.0 / w) : Vec3{};
     }
   }
-#pragma omp parallel for schedule(dynamic, kParallelChunk) reduction(+ : touching, wall_touching) \
+#pragma omp parallel for schedule(static) reduction(+ : touching, wall_touching) \
     if (n > kMinParallel)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const Vec3 xi = p.x[i];
@@ -198,7 +198,7 @@ void Solver::gather_partner_shares() {
   Particles& p = world_.particles;
   const Vec3 g = world_.gravity;
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
-#pragma omp parallel for schedule(dynamic, kParallelChunk) if (n > kMinParallel)
+#pragma omp parallel for schedule(static) if (n > kMinParallel)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     Vec3 f = p.force[i] + p.mass[i] * g;
     Vec3 t = p.torque[i];
