@@ -65,6 +65,15 @@ bool iequals(std::string_view a, std::string_view b) {
   return true;
 }
 
+// The mesh name as one line of printable characters, for the STL header and "solid" line.
+std::string printable_name(const std::string& name) {
+  std::string out = name.empty() ? "mesh" : name;
+  for (char& ch : out) {
+    if (!std::isprint(static_cast<unsigned char>(ch))) ch = '_';
+  }
+  return out;
+}
+
 // Whitespace-separated tokens with line numbers, for error messages.
 class AsciiParser {
  public:
@@ -95,7 +104,7 @@ class AsciiParser {
           const int line = line_;
           v = {number(), number(), number()};
           if (!finite(v)) {
-            fail_at(line, "facet " + std::to_string(facets.size() + 1) +
+            fail_at(line, "triangle " + std::to_string(facets.size()) +
                               " has a non-finite vertex coordinate");
           }
         }
@@ -164,7 +173,7 @@ Facets parse_binary(const std::string& data, const std::string& source) {
       v = {read_f32_le(p), read_f32_le(p + 4), read_f32_le(p + 8)};
       p += 12;
       if (!finite(v)) {
-        throw InputError(source + ": facet " + std::to_string(i + 1) +
+        throw InputError(source + ": triangle " + std::to_string(i) +
                          " has a non-finite vertex coordinate");
       }
     }
@@ -238,7 +247,7 @@ void write_stl(const std::filesystem::path& path, const TriangleMesh& mesh, StlF
   const std::size_t nt = mesh.num_triangles();
   if (format == StlFormat::binary) {
     // The header must not begin with "solid", or naive readers take the file for ASCII.
-    std::string header = "chutewear binary STL: " + mesh.name();
+    std::string header = "chutewear binary STL: " + printable_name(mesh.name());
     header.resize(80, ' ');
     out.reserve(84 + 50 * nt);
     out += header;
@@ -259,7 +268,7 @@ void write_stl(const std::filesystem::path& path, const TriangleMesh& mesh, StlF
     }
   } else {
     char buf[160];
-    const std::string name = mesh.name().empty() ? "mesh" : mesh.name();
+    const std::string name = printable_name(mesh.name());
     out += "solid " + name + "\n";
     for (std::size_t t = 0; t < nt; ++t) {
       const TriangleId id{static_cast<std::uint32_t>(t)};

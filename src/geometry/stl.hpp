@@ -22,7 +22,8 @@ struct StlOptions {
 /// File flavour for write_stl.
 enum class StlFormat { binary, ascii };
 
-/// Reads an ASCII or binary STL file. A file is binary when its size is exactly 84 + 50 n bytes
+/// Reads an ASCII or binary STL file; triangle i (TriangleId i, counted from 0 in messages) is the
+/// file's i-th facet. A file is binary when its size is exactly 84 + 50 n bytes
 /// for the n its header declares (binary files may begin with "solid"), ASCII when it begins
 /// with "solid" and reads as text. Triangles keep the file's vertex order; the facet normals in
 /// the file are ignored (normals follow the right-hand rule). Throws InputError naming the file

@@ -198,6 +198,18 @@ TEST(Stl, DuplicatedVerticesOfTheChutePlateAreMerged) {
   }
 }
 
+TEST(Stl, WritingWhereNoFileCanBeMadeIsARunError) {
+  PlateSpec s;
+  s.name = "two\nlines";  // written as one printable line
+  const TriangleMesh plate = make_plate(s);
+  const fs::path nowhere = temp_file("no_such_dir") / "plate.stl";
+  EXPECT_THROW(write_stl(nowhere, plate), RunError);
+  const fs::path ok = temp_file("plate.stl");
+  write_stl(ok, plate, StlFormat::ascii);
+  EXPECT_EQ(read_file(ok).rfind("solid two_lines\n", 0), 0u);
+  EXPECT_EQ(read_stl(ok).num_triangles(), plate.num_triangles());
+}
+
 TEST(Stl, BadFilesGiveAnInputErrorNamingTheFile) {
   // Missing.
   const fs::path missing = temp_file("missing.stl");
@@ -223,12 +235,12 @@ TEST(Stl, BadFilesGiveAnInputErrorNamingTheFile) {
   const fs::path tiny = temp_file("tiny.stl");
   write_file(tiny, "abc");
   expect_input_error([&] { read_stl(tiny); }, {tiny.string(), "not an STL"});
-  // NaN in a binary file: the first x coordinate of facet 2.
+  // NaN in a binary file: the first x coordinate of the second facet (triangle 1).
   const fs::path nan_bin = temp_file("nan.stl");
   const float nan = std::numeric_limits<float>::quiet_NaN();
   std::memcpy(bytes.data() + 84 + 50 + 12, &nan, 4);
   write_file(nan_bin, bytes);
-  expect_input_error([&] { read_stl(nan_bin); }, {nan_bin.string(), "facet 2", "non-finite"});
+  expect_input_error([&] { read_stl(nan_bin); }, {nan_bin.string(), "triangle 1", "non-finite"});
 
   const std::string head = "solid t\n facet normal 0 0 1\n  outer loop\n";
   const std::string tail = "  endloop\n endfacet\nendsolid t\n";
@@ -241,7 +253,7 @@ TEST(Stl, BadFilesGiveAnInputErrorNamingTheFile) {
     expect_input_error([&] { read_stl(path); }, all);
   };
   ascii_case("nan_ascii.stl", head + "vertex 0 0 0\nvertex nan 0 0\nvertex 0 1 0\n" + tail,
-             {":5:", "non-finite"});
+             {":5:", "triangle 0", "non-finite"});
   ascii_case("inf_ascii.stl", head + "vertex 0 0 0\nvertex 1 0 0\nvertex 0 inf 0\n" + tail,
              {"non-finite"});
   ascii_case("degenerate.stl", head + "vertex 0 0 0\nvertex 1 0 0\nvertex 2 0 0\n" + tail,
