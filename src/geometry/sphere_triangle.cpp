@@ -33,6 +33,23 @@ bool face_covers(const TriangleMesh& m, const Vec3& c, TriangleId t) {
   return inside_edge(m, c, t, 0) && inside_edge(m, c, t, 1) && inside_edge(m, c, t, 2);
 }
 
+// Whether c projects onto the plane of group owner g within the tie disc of vertex v. Every
+// triangle at v evaluates this with the same numbers (v, g's normal), so all agree.
+bool in_tie_disc(const TriangleMesh& m, const Vec3& c, std::uint32_t v, TriangleId g) {
+  const Vec3 d = c - m.vertices()[v];
+  const double h = dot(d, m.normal(g));
+  const double rho = m.vertex_tie_radius(v);
+  return norm2(d) - h * h <= rho * rho;
+}
+
+// Whether a coplanar group at v claims c through its tie disc (edges and the vertex then defer).
+bool claimed_by_a_group(const TriangleMesh& m, const Vec3& c, std::uint32_t v) {
+  for (TriangleId g : m.vertex_groups(v)) {
+    if (in_tie_disc(m, c, v, g)) return true;
+  }
+  return false;
+}
+
 std::optional<SphereTriangleContact> contact_at(const Vec3& c, double r, const Vec3& q,
                                                 const Vec3& face_normal, TriangleRegion region) {
   const Vec3 d = c - q;
@@ -54,16 +71,12 @@ std::optional<SphereTriangleContact> sphere_triangle_contact(const Vec3& c, doub
   const double h = dot(c - a, n);
   if (!(std::abs(h) < r)) return std::nullopt;
 
-  // 1. A centre over a flat vertex (within its tie disc) belongs to the vertex owner alone: there
-  //    several edge lines meet, and their side tests cannot be made consistent at once.
+  // 1. A centre over a vertex (within the tie disc of t's coplanar group there) belongs to the
+  //    group's owner alone: several edge lines meet at the vertex, and their side tests cannot
+  //    all be consistent at once.
   for (int j = 0; j < 3; ++j) {
-    const std::uint32_t v = tri[j];
-    if (!m.vertex_flat(v)) continue;
-    const TriangleId owner = m.vertex_owner(v);
-    const Vec3 d = c - vertices[v];
-    const double hn = dot(d, m.normal(owner));
-    const double rho = m.vertex_tie_radius(v);
-    if (norm2(d) - hn * hn <= rho * rho) {
+    const TriangleId owner = m.corner_group_owner(t, j);
+    if (in_tie_disc(m, c, tri[j], owner)) {
       if (owner != t) return std::nullopt;
       const ClosestPoint cp = closest_point_on_triangle(c, a, b, cc);
       return contact_at(c, r, cp.point, h >= 0.0 ? n : -n, cp.region);
@@ -89,6 +102,10 @@ std::optional<SphereTriangleContact> sphere_triangle_contact(const Vec3& c, doub
     if (m.edge_kind(t, k) == EdgeKind::coplanar || m.edge_owner(t, k) != t) return std::nullopt;
     for (TriangleId x : m.edge_neighbours(t, k)) {
       if (side(m, c, x, m.local_edge_in(x, t, k)) >= 0.0) return std::nullopt;
+    }
+    if (claimed_by_a_group(m, c, m.edge_origin(t, k)) ||
+        claimed_by_a_group(m, c, m.edge_end(t, k))) {
+      return std::nullopt;
     }
     const Vec3 pq = q - p;
     return contact_at(c, r, p + (s / norm2(pq)) * pq, n, edge_region(k));
@@ -117,6 +134,7 @@ std::optional<SphereTriangleContact> sphere_triangle_contact(const Vec3& c, doub
   for (TriangleId x : m.vertex_triangles(v)) {
     if (face_covers(m, c, x)) return std::nullopt;
   }
+  if (claimed_by_a_group(m, c, v)) return std::nullopt;
   return contact_at(c, r, vertices[v], h >= 0.0 ? n : -n, vertex_region(j));
 }
 

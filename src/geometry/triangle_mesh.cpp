@@ -346,6 +346,53 @@ TriangleMesh build_mesh(std::string name, std::vector<Vec3> vertices,
     m.vertex_neighbours_.insert(m.vertex_neighbours_.end(), nbrs.begin(), nbrs.end());
     m.neighbour_offsets_[v + 1] = static_cast<std::uint32_t>(m.vertex_neighbours_.size());
   }
+
+  // 9. Coplanar groups at each vertex: its triangles joined across coplanar edges meeting the
+  //    vertex (flood fill over the few triangles of the fan); each group's owner is its largest id.
+  m.corner_group_owner_.assign(3 * nt, TriangleId{});
+  m.group_offsets_.assign(nv + 1, 0);
+  std::vector<TriangleId> fan;
+  std::vector<std::uint8_t> seen;
+  for (std::uint32_t v = 0; v < nv; ++v) {
+    const auto tris = m.vertex_triangles(v);
+    fan.assign(tris.begin(), tris.end());
+    seen.assign(fan.size(), 0);
+    auto corner_of = [&](TriangleId t) {
+      const auto& tri = m.triangles_[index(t)];
+      return static_cast<int>(std::find(tri.begin(), tri.end(), v) - tri.begin());
+    };
+    for (std::size_t start = 0; start < fan.size(); ++start) {
+      if (seen[start]) continue;
+      std::vector<std::size_t> members;
+      std::vector<std::size_t> todo{start};
+      seen[start] = 1;
+      while (!todo.empty()) {
+        const std::size_t i = todo.back();
+        todo.pop_back();
+        members.push_back(i);
+        const TriangleId t = fan[i];
+        const int j = corner_of(t);
+        for (int k : {j, (j + 2) % 3}) {  // the two edges of t that meet v
+          if (m.edges_[m.triangle_edges_[3 * index(t) + k]].kind != EdgeKind::coplanar) continue;
+          for (TriangleId x : m.edge_neighbours(t, k)) {
+            const auto it = std::find(fan.begin(), fan.end(), x);
+            const std::size_t xi = static_cast<std::size_t>(it - fan.begin());
+            if (it != fan.end() && !seen[xi]) {
+              seen[xi] = 1;
+              todo.push_back(xi);
+            }
+          }
+        }
+      }
+      TriangleId owner = fan[members[0]];
+      for (std::size_t i : members) owner = std::max(owner, fan[i]);
+      for (std::size_t i : members) {
+        m.corner_group_owner_[3 * index(fan[i]) + corner_of(fan[i])] = owner;
+      }
+      m.vertex_group_owners_.push_back(owner);
+    }
+    m.group_offsets_[v + 1] = static_cast<std::uint32_t>(m.vertex_group_owners_.size());
+  }
   return m;
 }
 
@@ -383,6 +430,11 @@ std::span<const TriangleId> TriangleMesh::edge_neighbours(TriangleId t, int k) c
 std::span<const TriangleId> TriangleMesh::vertex_triangles(std::uint32_t v) const {
   return std::span<const TriangleId>(vertex_triangles_)
       .subspan(vertex_offsets_[v], vertex_offsets_[v + 1] - vertex_offsets_[v]);
+}
+
+std::span<const TriangleId> TriangleMesh::vertex_groups(std::uint32_t v) const {
+  return std::span<const TriangleId>(vertex_group_owners_)
+      .subspan(group_offsets_[v], group_offsets_[v + 1] - group_offsets_[v]);
 }
 
 std::span<const std::uint32_t> TriangleMesh::vertex_neighbours(std::uint32_t v) const {

@@ -136,9 +136,16 @@ class TriangleMesh {
   bool vertex_flat(std::uint32_t v) const { return vertex_flat_[v] != 0; }
   /// The triangle owning vertex v (largest id among its triangles).
   TriangleId vertex_owner(std::uint32_t v) const { return vertex_owner_[v]; }
-  /// Radius [m] of the tie disc of a flat vertex: a sphere centre whose projection falls this
-  /// close to v is claimed by the vertex owner alone (1e-7 × shortest edge at v).
+  /// Radius [m] of the tie discs at v (1e-7 × shortest edge at v): a sphere centre that projects
+  /// this close to v onto a coplanar group's plane belongs to that group's owner alone.
   double vertex_tie_radius(std::uint32_t v) const { return vertex_tie_radius_[v]; }
+  /// Owner (largest id) of the coplanar group of local vertex j of t: the triangles at that
+  /// vertex reachable from t across coplanar edges meeting the vertex.
+  TriangleId corner_group_owner(TriangleId t, int j) const {
+    return corner_group_owner_[3 * index(t) + static_cast<std::size_t>(j)];
+  }
+  /// The owners of all coplanar groups at vertex v (one per distinct plane, or fold, at v).
+  std::span<const TriangleId> vertex_groups(std::uint32_t v) const;
 
  private:
   TriangleMesh() = default;
@@ -174,6 +181,9 @@ class TriangleMesh {
   std::vector<std::uint8_t> vertex_interior_;  // no boundary edge meets the vertex
   std::vector<TriangleId> vertex_owner_;
   std::vector<double> vertex_tie_radius_;
+  std::vector<TriangleId> corner_group_owner_;  // 3 per triangle
+  std::vector<std::uint32_t> group_offsets_;    // CSR into vertex_group_owners_
+  std::vector<TriangleId> vertex_group_owners_;
   double coplanar_tolerance_ = 1e-5;
 };
 

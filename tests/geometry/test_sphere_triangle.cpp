@@ -86,6 +86,23 @@ TEST(SphereTriangle, InclinedPlateGivesOneContactEverywhere) {
   expect_plane_behaviour(m, feature_points(m), n, m.vertices()[0]);
 }
 
+TEST(SphereTriangle, InclinedPlateGivesOneContactWhateverTheTriangleOrder) {
+  PlateSpec s = chute_plate();
+  s.placement.axis = {0, 1, 0};
+  s.placement.angle_deg = 45.0;
+  const TriangleMesh plate = make_plate(s);
+  const Vec3 n{std::sqrt(0.5), 0, std::sqrt(0.5)};
+  std::mt19937_64 rng(5);
+  for (int trial = 0; trial < 3; ++trial) {
+    std::vector<Triangle> tris(plate.triangles().begin(), plate.triangles().end());
+    std::shuffle(tris.begin(), tris.end(), rng);
+    for (auto& t : tris) std::rotate(t.begin(), t.begin() + trial % 3, t.end());
+    const TriangleMesh m = build_mesh(
+        "shuffled", std::vector<Vec3>(plate.vertices().begin(), plate.vertices().end()), tris);
+    expect_plane_behaviour(m, feature_points(m), n, m.vertices()[0]);
+  }
+}
+
 TEST(SphereTriangle, SphereRollingAlongSharedEdgesKeepsOneContact) {
   const TriangleMesh m = make_plate(chute_plate());
   std::vector<Vec3> path;
@@ -154,6 +171,30 @@ TEST(SphereTriangle, ConvexBoxEdgeGivesOneContactPointingFromTheEdge) {
       EXPECT_NEAR(norm(contacts[0].second.normal - (c - q) / dist), 0.0, 1e-9);
       if (a > 0 && a < 90) {
         EXPECT_NE(contacts[0].second.region, TriangleRegion::face);
+      }
+    }
+  }
+}
+
+TEST(SphereTriangle, ConvexEdgeTiesGiveOneContactWhateverTheTriangleOrder) {
+  // Owners are the largest ids, so a different triangle order moves every tie to another
+  // triangle. Centres exactly below / beside the edge's vertices are the hardest ties.
+  const TriangleMesh box = make_open_box(unit_box());
+  std::mt19937_64 rng(3);
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<Triangle> tris(box.triangles().begin(), box.triangles().end());
+    std::shuffle(tris.begin(), tris.end(), rng);
+    for (auto& t : tris) std::rotate(t.begin(), t.begin() + trial % 3, t.end());
+    const TriangleMesh m = build_mesh(
+        "shuffled", std::vector<Vec3>(box.vertices().begin(), box.vertices().end()), tris);
+    for (int i = 0; i <= 4; ++i) {
+      const double x = -0.5 + 0.25 * i;
+      for (const Vec3& c : {Vec3{x, -0.5, -0.05}, Vec3{x, -0.55, 0.0}, Vec3{x, -0.55, 0.25},
+                            Vec3{x, -0.5 - 0.05 * std::sqrt(0.5), -0.05 * std::sqrt(0.5)},
+                            Vec3{x, 0.0, -0.05}, Vec3{-0.55, x, 0.5}}) {
+        const auto contacts = all_contacts(m, c, 0.1);
+        ASSERT_EQ(contacts.size(), 1u) << trial << ": " << c.x << " " << c.y << " " << c.z;
+        EXPECT_NEAR(contacts[0].second.overlap, 0.05, 1e-12);
       }
     }
   }
