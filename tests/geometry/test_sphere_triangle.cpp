@@ -176,6 +176,76 @@ TEST(SphereTriangle, ConvexBoxEdgeGivesOneContactPointingFromTheEdge) {
   }
 }
 
+TEST(SphereTriangle, ConvexBoxCornerGivesOneContact) {
+  const TriangleMesh m = make_open_box(unit_box());
+  const double r = 0.1;
+  const Vec3 corner{-0.5, -0.5, 0.0};
+  const Vec3 u = Vec3{-1, -1, -1} / std::sqrt(3.0);
+  const Vec3 c = corner + 0.05 * u;
+  const auto contacts = all_contacts(m, c, r);
+  ASSERT_EQ(contacts.size(), 1u);
+  EXPECT_NEAR(contacts[0].second.overlap, 0.05, 1e-12);
+  EXPECT_NEAR(norm(contacts[0].second.normal - u), 0.0, 1e-12);
+  EXPECT_EQ(norm(contacts[0].second.point - corner), 0.0);
+}
+
+// Random centres outside the unit box within reach: one contact, at the nearest surface point.
+void expect_outside_behaviour(const TriangleMesh& m, int count, unsigned seed) {
+  const double r = 0.1;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> uxy(-0.62, 0.62), uz(-0.12, 0.85);
+  int tested = 0;
+  while (tested < count) {
+    const Vec3 c{uxy(rng), uxy(rng), uz(rng)};
+    const Vec3 q = clamp_to_box(c);
+    const double dist = norm(c - q);
+    if (dist < 1e-6 || dist >= r) continue;  // inside the box, on it, or out of reach
+    ++tested;
+    const auto contacts = all_contacts(m, c, r);
+    ASSERT_EQ(contacts.size(), 1u) << c.x << " " << c.y << " " << c.z;
+    EXPECT_NEAR(contacts[0].second.overlap, r - dist, 1e-12);
+    EXPECT_NEAR(norm(contacts[0].second.normal - (c - q) / dist), 0.0, 1e-9);
+  }
+}
+
+// Random centres inside the unit box: one contact per wall within reach, with its normal.
+void expect_inside_behaviour(const TriangleMesh& m, int count, unsigned seed) {
+  const double r = 0.1;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> uxy(-0.499, 0.499), uz(0.001, 0.9);
+  for (int i = 0; i < count; ++i) {
+    const Vec3 c{uxy(rng), uxy(rng), uz(rng)};
+    // Distances to the five walls and their inward normals.
+    const std::pair<double, Vec3> walls[5] = {{c.z, {0, 0, 1}},
+                                              {c.x + 0.5, {1, 0, 0}},
+                                              {0.5 - c.x, {-1, 0, 0}},
+                                              {c.y + 0.5, {0, 1, 0}},
+                                              {0.5 - c.y, {0, -1, 0}}};
+    std::size_t expected = 0;
+    for (const auto& w : walls) expected += w.first < r ? 1 : 0;
+    const auto contacts = all_contacts(m, c, r);
+    ASSERT_EQ(contacts.size(), expected) << c.x << " " << c.y << " " << c.z;
+    for (const auto& [t, k] : contacts) {
+      const auto* w = std::find_if(std::begin(walls), std::end(walls), [&](const auto& wall) {
+        return norm(wall.second - k.normal) < 1e-12;
+      });
+      ASSERT_NE(w, std::end(walls));
+      EXPECT_NEAR(k.overlap, r - w->first, 1e-12);
+    }
+  }
+}
+
+TEST(SphereTriangle, RandomPointsOutsideTheBoxGetOneContactWithTheNearestSurfacePoint) {
+  expect_outside_behaviour(make_open_box(unit_box()), 4000, 7);
+}
+
+TEST(SphereTriangle, ConcaveCornerInsideTheBoxGivesOneContactPerWall) {
+  const TriangleMesh m = make_open_box(unit_box());
+  expect_inside_behaviour(m, 4000, 11);
+  // In the corner itself: floor and two walls.
+  EXPECT_EQ(all_contacts(m, {-0.45, -0.45, 0.05}, 0.1).size(), 3u);
+}
+
 TEST(SphereTriangle, ConvexEdgeTiesGiveOneContactWhateverTheTriangleOrder) {
   // Owners are the largest ids, so a different triangle order moves every tie to another
   // triangle. Centres exactly below / beside the edge's vertices are the hardest ties.
@@ -197,68 +267,9 @@ TEST(SphereTriangle, ConvexEdgeTiesGiveOneContactWhateverTheTriangleOrder) {
         EXPECT_NEAR(contacts[0].second.overlap, 0.05, 1e-12);
       }
     }
+    expect_outside_behaviour(m, 300, 100 + trial);
+    expect_inside_behaviour(m, 300, 200 + trial);
   }
-}
-
-TEST(SphereTriangle, ConvexBoxCornerGivesOneContact) {
-  const TriangleMesh m = make_open_box(unit_box());
-  const double r = 0.1;
-  const Vec3 corner{-0.5, -0.5, 0.0};
-  const Vec3 u = Vec3{-1, -1, -1} / std::sqrt(3.0);
-  const Vec3 c = corner + 0.05 * u;
-  const auto contacts = all_contacts(m, c, r);
-  ASSERT_EQ(contacts.size(), 1u);
-  EXPECT_NEAR(contacts[0].second.overlap, 0.05, 1e-12);
-  EXPECT_NEAR(norm(contacts[0].second.normal - u), 0.0, 1e-12);
-  EXPECT_EQ(norm(contacts[0].second.point - corner), 0.0);
-}
-
-TEST(SphereTriangle, RandomPointsOutsideTheBoxGetOneContactWithTheNearestSurfacePoint) {
-  const TriangleMesh m = make_open_box(unit_box());
-  const double r = 0.1;
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> uxy(-0.62, 0.62), uz(-0.12, 0.85);
-  int tested = 0;
-  while (tested < 4000) {
-    const Vec3 c{uxy(rng), uxy(rng), uz(rng)};
-    const Vec3 q = clamp_to_box(c);
-    const double dist = norm(c - q);
-    if (dist < 1e-6 || dist >= r) continue;  // inside the box, on it, or out of reach
-    ++tested;
-    const auto contacts = all_contacts(m, c, r);
-    ASSERT_EQ(contacts.size(), 1u) << c.x << " " << c.y << " " << c.z;
-    EXPECT_NEAR(contacts[0].second.overlap, r - dist, 1e-12);
-    EXPECT_NEAR(norm(contacts[0].second.normal - (c - q) / dist), 0.0, 1e-9);
-  }
-}
-
-TEST(SphereTriangle, ConcaveCornerInsideTheBoxGivesOneContactPerWall) {
-  const TriangleMesh m = make_open_box(unit_box());
-  const double r = 0.1;
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> uxy(-0.499, 0.499), uz(0.001, 0.9);
-  for (int i = 0; i < 4000; ++i) {
-    const Vec3 c{uxy(rng), uxy(rng), uz(rng)};
-    // Distances to the five walls and their inward normals.
-    const std::pair<double, Vec3> walls[5] = {{c.z, {0, 0, 1}},
-                                              {c.x + 0.5, {1, 0, 0}},
-                                              {0.5 - c.x, {-1, 0, 0}},
-                                              {c.y + 0.5, {0, 1, 0}},
-                                              {0.5 - c.y, {0, -1, 0}}};
-    std::size_t expected = 0;
-    for (const auto& w : walls) expected += w.first < r ? 1 : 0;
-    const auto contacts = all_contacts(m, c, r);
-    ASSERT_EQ(contacts.size(), expected) << c.x << " " << c.y << " " << c.z;
-    for (const auto& [t, k] : contacts) {
-      const auto* w = std::find_if(std::begin(walls), std::end(walls), [&](const auto& wall) {
-        return norm(wall.second - k.normal) < 1e-12;
-      });
-      ASSERT_NE(w, std::end(walls));
-      EXPECT_NEAR(k.overlap, r - w->first, 1e-12);
-    }
-  }
-  // In the corner itself: floor and two walls.
-  EXPECT_EQ(all_contacts(m, {-0.45, -0.45, 0.05}, r).size(), 3u);
 }
 
 TEST(SphereTriangle, ExactlyOverAFloorVertexBesideAWallGivesFloorAndWall) {
