@@ -72,7 +72,9 @@ class TriangleMesh {
   std::span<const Vec3> vertices() const { return vertices_; }
   /// All triangles, in input order (TriangleId i is triangles()[i]).
   std::span<const Triangle> triangles() const { return triangles_; }
+  /// Number of (merged) vertices.
   std::size_t num_vertices() const { return vertices_.size(); }
+  /// Number of triangles.
   std::size_t num_triangles() const { return triangles_.size(); }
 
   /// Vertex indices of triangle t.
