@@ -13,6 +13,7 @@ function(chutewear_add_test_exe name)
 endfunction()
 
 add_subdirectory(unit)
+add_subdirectory(geometry)
 add_subdirectory(verification)
 add_subdirectory(io)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fem/CMakeLists.txt)

@@ -32,8 +32,8 @@ struct TimeStepSpec {
 
 /// Everything a run needs, in SI units.
 struct Case {
-  std::string file;  ///< the case file as given
-  std::string name;  ///< used for the default output folder results/<name>
+  std::string file;               ///< the case file as given
+  std::string name;               ///< used for the default output folder results/<name>
   std::uint64_t fingerprint = 0;  ///< hash of the case text; a checkpoint belongs to one case
   World world;
   TimeStepSpec time_step;

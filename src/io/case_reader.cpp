@@ -415,7 +415,9 @@ Case parse(const YamlNode& root, const std::string& file) {
 
 }  // namespace
 
-Case read_case(const std::string& path) { return read_case_text(read_text_file(path), path); }
+Case read_case(const std::string& path) {
+  return read_case_text(read_text_file(path), path);
+}
 
 Case read_case_text(const std::string& text, const std::string& file) {
   Case c = parse(YamlNode::load_string(text, file), file);

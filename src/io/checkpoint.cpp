@@ -22,6 +22,7 @@ constexpr std::uint32_t kVersion = 1;
 // below) defines the format for both directions.
 class Writer {
  public:
+  explicit Writer(std::ostream& out) : out_(out) {}
   template <class T>
   void operator()(const T& v) {
     static_assert(std::is_trivially_copyable_v<T>);
@@ -42,10 +43,9 @@ class Writer {
       out_ << f;
     }
   }
-  std::string bytes() const { return out_.str(); }
 
  private:
-  std::ostringstream out_;
+  std::ostream& out_;
 };
 
 class Reader {
@@ -133,12 +133,19 @@ std::uint64_t fingerprint(const std::string& text) {
   return h;
 }
 
+void write_checkpoint(const std::string& path, const CheckpointView& c) {
+  write_file_atomically(path, [&c](std::ostream& out) {
+    Writer w(out);
+    w(kMagic);
+    w(kVersion);
+    fields(w, c);
+  });
+}
+
 void write_checkpoint(const std::string& path, const Checkpoint& c) {
-  Writer w;
-  w(kMagic);
-  w(kVersion);
-  fields(w, c);
-  write_file_atomically(path, w.bytes());
+  write_checkpoint(
+      path, CheckpointView{c.case_fingerprint, c.dt, c.particles, c.solver, c.neighbor_positions,
+                           c.frames_written, c.rows_written, c.pvd_frames});
 }
 
 Checkpoint read_checkpoint(const std::string& path) {
@@ -159,9 +166,9 @@ Checkpoint read_checkpoint(const std::string& path) {
   fields(r, c);
   if (!r.at_end()) r.truncated();
   const Particles& p = c.particles;
-  for (std::size_t size : {p.id.size(), p.v.size(), p.omega.size(), p.force.size(),
-                           p.torque.size(), p.radius.size(), p.mass.size(), p.inv_mass.size(),
-                           p.inv_inertia.size(), p.material.size()})
+  for (std::size_t size :
+       {p.id.size(), p.v.size(), p.omega.size(), p.force.size(), p.torque.size(), p.radius.size(),
+        p.mass.size(), p.inv_mass.size(), p.inv_inertia.size(), p.material.size()})
     if (size != p.x.size()) r.truncated();
   return c;
 }

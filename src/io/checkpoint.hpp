@@ -20,12 +20,26 @@ struct Checkpoint {
   Particles particles;
   SolverState solver;
   std::vector<Vec3> neighbor_positions;
-  std::uint64_t frames_written = 0;    ///< output schedule counters
+  std::uint64_t frames_written = 0;  ///< output schedule counters
   std::uint64_t rows_written = 0;
   std::vector<std::pair<double, std::string>> pvd_frames;  ///< the .pvd listing so far
 };
 
-/// Writes a checkpoint atomically (temporary file, then rename).
+/// The same content by reference, so a running solver's state is written without a copy.
+struct CheckpointView {
+  std::uint64_t case_fingerprint = 0;
+  double dt = 0.0;
+  const Particles& particles;
+  const SolverState& solver;
+  const std::vector<Vec3>& neighbor_positions;
+  std::uint64_t frames_written = 0;
+  std::uint64_t rows_written = 0;
+  const std::vector<std::pair<double, std::string>>& pvd_frames;
+};
+
+/// Writes a checkpoint atomically (temporary file, then rename), streaming it to the file.
+void write_checkpoint(const std::string& path, const CheckpointView& c);
+/// Convenience for an owned checkpoint (tests).
 void write_checkpoint(const std::string& path, const Checkpoint& c);
 
 /// Reads a checkpoint. Throws InputError naming the file if it is missing, truncated or of

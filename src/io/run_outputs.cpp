@@ -55,7 +55,9 @@ void truncate_csv_after(const std::string& path, std::uint64_t last_step) {
 
 }  // namespace
 
-std::string checkpoint_path(const std::string& dir) { return dir + "/checkpoint.bin"; }
+std::string checkpoint_path(const std::string& dir) {
+  return dir + "/checkpoint.bin";
+}
 
 void RunOutputs::find_trace_slots() {
   const Particles& p = case_.world.particles;
@@ -81,7 +83,9 @@ RunOutputs::RunOutputs(const std::string& dir, const Case& c)
 }
 
 RunOutputs::RunOutputs(const std::string& dir, const Case& c, const Checkpoint& resume)
-    : dir_(dir), case_(c), pvd_(dir + "/particles.pvd", resume.pvd_frames),
+    : dir_(dir),
+      case_(c),
+      pvd_(dir + "/particles.pvd", resume.pvd_frames),
       frame_(resume.pvd_frames.size()) {
   truncate_csv_after(dir + "/timeseries.csv", resume.solver.steps);
   open_or_throw(timeseries_, dir + "/timeseries.csv", std::ios::app);
@@ -96,16 +100,10 @@ RunOutputs::RunOutputs(const std::string& dir, const Case& c, const Checkpoint& 
 
 void RunOutputs::write_checkpoint(const Solver& solver, const World& world,
                                   std::uint64_t frames_written, std::uint64_t rows_written) {
-  Checkpoint ck;
-  ck.case_fingerprint = case_.fingerprint;
-  ck.dt = solver.settings().dt;
-  ck.particles = world.particles;
-  ck.solver = solver.state();
-  ck.neighbor_positions = solver.neighbor_positions();
-  ck.frames_written = frames_written;
-  ck.rows_written = rows_written;
-  ck.pvd_frames = pvd_.frames();
-  chutewear::write_checkpoint(checkpoint_path(dir_), ck);
+  chutewear::write_checkpoint(
+      checkpoint_path(dir_),
+      CheckpointView{case_.fingerprint, solver.settings().dt, world.particles, solver.state(),
+                     solver.neighbor_positions(), frames_written, rows_written, pvd_.frames()});
 }
 
 void RunOutputs::write_frame(const Solver& solver, const World& world) {

@@ -38,11 +38,19 @@ std::vector<double> flatten(const std::vector<Vec3>& v) {
 }  // namespace
 
 void write_file_atomically(const std::string& path, const std::string& text) {
+  write_file_atomically(path, [&text](std::ostream& out) {
+    out.write(text.data(), static_cast<std::streamsize>(text.size()));
+  });
+}
+
+void write_file_atomically(const std::string& path,
+                           const std::function<void(std::ostream&)>& write) {
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw RunError(tmp + ": cannot open for writing");
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
+    write(out);
+    out.flush();
     if (!out) throw RunError(tmp + ": write failed (disk full?)");
   }
   std::error_code ec;

@@ -2,6 +2,8 @@
 // VTK XML writers (ParaView): particle PolyData frames and the .pvd time series that lists them.
 #pragma once
 
+#include <functional>
+#include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -33,5 +35,9 @@ class PvdSeries {
 
 /// Writes `text` to `path` through a temporary file and a rename (atomic on POSIX).
 void write_file_atomically(const std::string& path, const std::string& text);
+
+/// Same, for content streamed by `write` (no copy of it in memory).
+void write_file_atomically(const std::string& path,
+                           const std::function<void(std::ostream&)>& write);
 
 }  // namespace chutewear
