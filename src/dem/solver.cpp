@@ -57,6 +57,9 @@ void Solver::rebuild_neighbors() {
   list_ = std::move(fresh);
   state_.pair_history = std::move(history);
   state_.pair_touching = std::move(touching);
+  // Shares are rewritten for every touching pair before they are read: drop the old ones first
+  // instead of copying them into a grown array (lower peak memory).
+  std::vector<PartnerShare>().swap(state_.pair_share);
   state_.pair_share.resize(list_.pair_count());
   ++state_.rebuilds;
 }
