@@ -28,6 +28,9 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 add_compile_options(-fno-math-errno)
 if(CHUTEWEAR_NATIVE)
   add_compile_options(-march=native)
+  # GCC 12 reports a false "may be used uninitialized" inside its own avx512fintrin.h (the
+  # `__m512d __Y = __Y;` idiom) for every Eigen kernel once AVX-512 is enabled.
+  add_compile_options(-Wno-maybe-uninitialized)
 endif()
 if(CHUTEWEAR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
