@@ -33,8 +33,7 @@ int main(int argc, char** argv) {
 
   std::string fem_path, fem_out;
   bool fem_quiet = false;
-  CLI::App* fem_cmd =
-      cli.add_subcommand("fem", "Solve a standalone plate FEM case (docs/fem.md)");
+  CLI::App* fem_cmd = cli.add_subcommand("fem", "Solve a standalone plate FEM case (docs/fem.md)");
   fem_cmd->add_option("case", fem_path, "FEM case file (YAML)")->required();
   fem_cmd->add_option("--out", fem_out, "output folder (default: results/<case name>)");
   fem_cmd->add_flag("--quiet,-q", fem_quiet, "no report on stdout");
