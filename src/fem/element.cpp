@@ -400,21 +400,7 @@ const std::vector<Eigen::Vector3d>& recovery_points(ElementType type) {
 }
 
 const Eigen::MatrixXd& recovery_extrapolation(ElementType type) {
-  static const Eigen::MatrixXd hex8 = make_extrapolation(ElementType::Hex8);
-  static const Eigen::MatrixXd hex20 = make_extrapolation(ElementType::Hex20);
-  static const Eigen::MatrixXd tet4 = make_extrapolation(ElementType::Tet4);
-  static const Eigen::MatrixXd tet10 = make_extrapolation(ElementType::Tet10);
-  switch (type) {
-    case ElementType::Hex8:
-      return hex8;
-    case ElementType::Hex20:
-      return hex20;
-    case ElementType::Tet4:
-      return tet4;
-    case ElementType::Tet10:
-      return tet10;
-  }
-  throw std::logic_error("recovery_extrapolation: unknown element type");
+  return once_per_element_type(type, make_extrapolation);
 }
 
 }  // namespace chutewear::fem

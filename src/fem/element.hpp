@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <cstddef>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -14,6 +15,16 @@ namespace chutewear::fem {
 /// Solid element families. Local node order is VTK's (VTK_HEXAHEDRON, VTK_QUADRATIC_HEXAHEDRON,
 /// VTK_TETRA, VTK_QUADRATIC_TETRA), so a connectivity row can be written to a .vtu unchanged.
 enum class ElementType { Hex8, Hex20, Tet4, Tet10 };
+
+/// `make(type)` evaluated once for each element type (thread-safe static initialisation) and
+/// looked up by type afterwards. Each call site (each `Make` type) has its own table.
+template <class Make>
+const auto& once_per_element_type(ElementType type, Make make) {
+  static const std::array<decltype(make(ElementType::Hex8)), 4> table = {
+      make(ElementType::Hex8), make(ElementType::Hex20), make(ElementType::Tet4),
+      make(ElementType::Tet10)};
+  return table[static_cast<std::size_t>(type)];
+}
 
 /// Face families of the solid elements (quadrilateral or triangular, linear or quadratic).
 enum class FaceType { Quad4, Quad8, Tri3, Tri6 };

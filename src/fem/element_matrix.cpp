@@ -20,21 +20,7 @@ const std::vector<Eigen::MatrixXd>& rule_derivatives(ElementType type) {
     }
     return out;
   };
-  static const std::vector<Eigen::MatrixXd> hex8 = make(ElementType::Hex8);
-  static const std::vector<Eigen::MatrixXd> hex20 = make(ElementType::Hex20);
-  static const std::vector<Eigen::MatrixXd> tet4 = make(ElementType::Tet4);
-  static const std::vector<Eigen::MatrixXd> tet10 = make(ElementType::Tet10);
-  switch (type) {
-    case ElementType::Hex8:
-      return hex8;
-    case ElementType::Hex20:
-      return hex20;
-    case ElementType::Tet4:
-      return tet4;
-    case ElementType::Tet10:
-      return tet10;
-  }
-  return hex20;
+  return once_per_element_type(type, make);
 }
 
 }  // namespace
