@@ -203,9 +203,17 @@ void read_particles(const YamlNode& root, Case& c) {
   }
 }
 
-std::vector<ParticleSpec> read_csv_fill(const YamlNode& f, const std::string& case_file,
-                                        MaterialId material) {
-  const YamlNode file_node = f["file"];
+// A sphere of a CSV file: centre and radius, in the file's units times `scale`.
+struct CsvSphere {
+  Vec3 centre;
+  double radius = 0.0;
+};
+
+// Spheres from a CSV file whose header names at least x, y, z and radius (other columns are
+// ignored); the file is `file_node`'s value, relative to the case file. Errors name the file,
+// the line and the cell.
+std::vector<CsvSphere> read_sphere_csv(const YamlNode& file_node, const std::string& case_file,
+                                       double scale) {
   const std::filesystem::path rel = file_node.text();
   const std::filesystem::path path =
       rel.is_absolute() ? rel : std::filesystem::path(case_file).parent_path() / rel;
@@ -222,41 +230,52 @@ std::vector<ParticleSpec> read_csv_fill(const YamlNode& f, const std::string& ca
   for (const char* need : {"x", "y", "z", "radius"})
     if (!column.count(need))
       file_node.fail(path.string() + ":1: the header lacks the column '" + need + "'");
-  std::vector<ParticleSpec> out;
+  std::vector<CsvSphere> out;
   for (int line_no = 2; std::getline(in, line); ++line_no) {
     if (line.empty()) continue;
-    std::vector<double> cells;
+    const std::string where = path.string() + ":" + std::to_string(line_no) + ": ";
+    std::vector<std::string> cells;
     std::stringstream row(line);
-    std::string cell;
-    while (std::getline(row, cell, ',')) {
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    if (cells.size() < column.size())
+      file_node.fail(where + "expected " + std::to_string(column.size()) + " columns");
+    const auto value = [&](const char* name) {
+      const std::string& cell = cells[column.at(name)];
       char* end = nullptr;
       const double v = std::strtod(cell.c_str(), &end);
       if (end == cell.c_str() || !std::isfinite(v))
-        file_node.fail(path.string() + ":" + std::to_string(line_no) + ": '" + cell +
-                       "' is not a number");
-      cells.push_back(v);
-    }
-    if (cells.size() < column.size())
-      file_node.fail(path.string() + ":" + std::to_string(line_no) + ": expected " +
-                     std::to_string(column.size()) + " columns");
+        file_node.fail(where + "'" + cell + "' is not a number");
+      return v;
+    };
+    const CsvSphere s{scale * Vec3{value("x"), value("y"), value("z")}, scale * value("radius")};
+    if (!(s.radius > 0.0)) file_node.fail(where + "radius must be > 0");
+    out.push_back(s);
+  }
+  if (out.empty()) file_node.fail(path.string() + ": no spheres (only a header, or empty)");
+  return out;
+}
+
+std::vector<ParticleSpec> read_csv_fill(const YamlNode& f, const std::string& case_file,
+                                        MaterialId material) {
+  std::vector<ParticleSpec> out;
+  for (const CsvSphere& c : read_sphere_csv(f["file"], case_file, 1.0)) {
     ParticleSpec s;
-    s.position = {cells[column["x"]], cells[column["y"]], cells[column["z"]]};
-    s.radius = cells[column["radius"]];
-    if (!(s.radius > 0.0))
-      file_node.fail(path.string() + ":" + std::to_string(line_no) + ": radius must be > 0");
+    s.position = c.centre;
+    s.radius = c.radius;
     s.material = material;
     out.push_back(s);
   }
   return out;
 }
 
-// `clumps`: multi-sphere templates, given as spheres [x, y, z, r] (m, any frame) or as the
-// shape of a bulk-material preset; stored in their principal frame (PHYSICS.md A8).
+// `clumps`: multi-sphere templates, given as spheres [x, y, z, r] (m, any frame), as a CSV
+// template file of spheres (with a unit scale) or as the shape of a bulk-material preset; stored
+// in their principal frame (PHYSICS.md A8).
 void read_clumps(const YamlNode& root, Case& c) {
   const auto list = root.find("clumps");
   if (!list) return;
   for (const YamlNode& t : list->elements()) {
-    t.allow_only({"name", "spheres", "preset", "resolution"});
+    t.allow_only({"name", "spheres", "file", "scale", "preset", "resolution"});
     const std::string name = t["name"].text();
     for (const ClumpTemplate& other : c.world.clump_templates)
       if (other.name == name) t["name"].check(false, "clump name used twice");
@@ -266,7 +285,9 @@ void read_clumps(const YamlNode& root, Case& c) {
       r->check(v >= 8 && v <= 20000, "must be in [8, 20000]");
       options.resolution = static_cast<int>(v);
     }
-    if (t.has("spheres") == t.has("preset")) t.fail("give exactly one of spheres and preset");
+    if (int(t.has("spheres")) + int(t.has("file")) + int(t.has("preset")) != 1)
+      t.fail("give exactly one of spheres, file and preset");
+    if (t.has("scale") && !t.has("file")) t["scale"].check(false, "scale goes with file");
     try {
       if (const auto p = t.find("preset")) {
         const auto preset = find_bulk_material_preset(p->text());
@@ -274,6 +295,12 @@ void read_clumps(const YamlNode& root, Case& c) {
         ClumpTemplate tmpl = preset_clump_template(*preset, options);
         tmpl.name = name;
         c.world.clump_templates.push_back(std::move(tmpl));
+      } else if (const auto file = t.find("file")) {
+        const double scale = t.has("scale") ? t["scale"].positive() : 1.0;
+        std::vector<SubSphere> spheres;
+        for (const CsvSphere& s : read_sphere_csv(*file, c.file, scale))
+          spheres.push_back({s.centre, s.radius});
+        c.world.clump_templates.push_back(make_clump_template(name, spheres, options));
       } else {
         std::vector<SubSphere> spheres;
         for (const YamlNode& s : t["spheres"].elements()) {

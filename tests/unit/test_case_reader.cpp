@@ -2,6 +2,8 @@
 // Case validation: every bad input names file, line, key path and value.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "core/error.hpp"
@@ -171,6 +173,85 @@ TEST(CaseReader, UnknownPresetListsTheValidNames) {
               std::string::npos)
         << e.what();
   }
+}
+
+// A clump template from a CSV file in mm: the same template as the spheres given inline in m.
+const char* kClumpCase = R"(name: c
+materials:
+  - {preset: coal}
+  - {preset: steel}
+clumps:
+  - {name: inline, spheres: [[-0.002, 0, 0, 0.0025], [0.002, 0, 0.001, 0.002]]}
+  - {name: from_file, file: lump_mm.csv, scale: 0.001}
+time_step: {rayleigh_fraction: 0.2}
+end_time: 0.1
+fills:
+  - {kind: random, material: coal, clump: from_file, min: [0, 0, 0.01], max: [0.05, 0.05, 0.05],
+     count: 3, seed: 1}
+walls:
+  - {kind: plane, material: steel, point: [0, 0, 0], normal: [0, 0, 1]}
+)";
+
+class ClumpTemplateFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           (std::string("chutewear_clump_file_") +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  // Writes the case and the CSV next to it, and reads the case.
+  Case read(const std::string& csv, const std::string& case_text = kClumpCase) const {
+    std::ofstream(dir_ / "lump_mm.csv") << csv;
+    std::ofstream(dir_ / "case.yaml") << case_text;
+    return read_case((dir_ / "case.yaml").string());
+  }
+  std::string error(const std::string& csv, const std::string& case_text = kClumpCase) const {
+    try {
+      read(csv, case_text);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "(no error)";
+  }
+  std::filesystem::path dir_;
+};
+
+TEST_F(ClumpTemplateFile, EqualsTheSameSpheresGivenInline) {
+  // Columns in any order, extra columns ignored.
+  const Case c = read("radius,x,y,z,label\n2.5,-2,0,0,a\n2,2,0,1,b\n");
+  ASSERT_EQ(c.world.clump_templates.size(), 2u);
+  const ClumpTemplate& a = c.world.clump_templates[0];
+  const ClumpTemplate& b = c.world.clump_templates[1];
+  ASSERT_EQ(b.spheres.size(), 2u);
+  EXPECT_NEAR(b.volume / a.volume, 1.0, 1e-12);
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(b.principal_moments[k] / a.principal_moments[k], 1.0, 1e-12);
+  EXPECT_NEAR(b.bounding_radius, a.bounding_radius, 1e-15);
+  EXPECT_EQ(c.world.bodies.size(), 3u);
+}
+
+TEST_F(ClumpTemplateFile, BadFilesNameTheFileLineAndCell) {
+  EXPECT_NE(error("x,y,z\n0,0,0\n").find("lump_mm.csv:1: the header lacks the column 'radius'"),
+            std::string::npos);
+  EXPECT_NE(
+      error("x,y,z,radius\n0,0,0,1\n0,zero,0,1\n").find("lump_mm.csv:3: 'zero' is not a number"),
+      std::string::npos);
+  EXPECT_NE(error("x,y,z,radius\n0,0,0,-1\n").find("lump_mm.csv:2: radius must be > 0"),
+            std::string::npos);
+  EXPECT_NE(error("x,y,z,radius\n").find("no spheres"), std::string::npos);
+  const std::string e = error("", replace(kClumpCase, "lump_mm.csv", "missing.csv"));
+  EXPECT_NE(e.find("case.yaml:7: clumps[1].file: cannot open the CSV file"), std::string::npos)
+      << e;
+  EXPECT_NE(error("x,y,z,radius\n0,0,0,1\n", replace(kClumpCase, "file: lump_mm.csv, scale: 0.001",
+                                                     "file: lump_mm.csv, preset: coal"))
+                .find("clumps[1]: give exactly one of spheres, file and preset"),
+            std::string::npos);
+  EXPECT_NE(error("x,y,z,radius\n0,0,0,1\n",
+                  replace(kClumpCase, "spheres: [[-0.002", "scale: 2, spheres: [[-0.002"))
+                .find("clumps[0].scale: scale goes with file"),
+            std::string::npos);
 }
 
 }  // namespace
