@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "dem/mesh_candidates.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -117,37 +115,42 @@ void build_mesh_candidates(const std::vector<MeshWall>& meshes, double time,
     grids.emplace_back(m.mesh(), r_max + skin);
     poses.push_back(m.pose(time));
   }
-  // Each thread lists a contiguous block of particles (static schedule), so concatenating the
-  // blocks in thread order gives the rows in particle order, whatever the thread count.
-  const int threads = n > static_cast<std::size_t>(kMinParallel) ? omp_get_max_threads() : 1;
-  std::vector<std::vector<MeshTriangleRef>> block(threads);
-  const std::ptrdiff_t nn = static_cast<std::ptrdiff_t>(n);
-#pragma omp parallel num_threads(threads)
+  // Particles are taken in chunks, dynamically (those near a mesh cost far more than those
+  // away from it); each chunk lists its rows in particle order, so concatenating the chunks in
+  // order gives the rows in particle order, whatever the thread count.
+  constexpr std::size_t kChunk = 128;
+  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  std::vector<std::vector<MeshTriangleRef>> chunk_refs(chunks);
+  const std::ptrdiff_t n_chunks = static_cast<std::ptrdiff_t>(chunks);
+#pragma omp parallel if (n > static_cast <std::size_t>(kMinParallel))
   {
-    std::vector<MeshTriangleRef>& mine = block[omp_get_thread_num()];
     std::vector<std::uint32_t> found;
-#pragma omp for schedule(static)
-    for (std::ptrdiff_t i = 0; i < nn; ++i) {
-      const double reach = radius[i] + skin;
-      std::uint32_t count = 0;
-      for (std::size_t m = 0; m < meshes.size(); ++m) {
-        const Vec3 xb = poses[m].to_body(x[i]);
-        found.clear();
-        grids[m].gather(xb, reach, found);
-        std::sort(found.begin(), found.end());
-        found.erase(std::unique(found.begin(), found.end()), found.end());
-        for (std::uint32_t t : found)
-          if (near(meshes[m].mesh(), t, xb, reach)) {
-            mine.push_back({static_cast<std::uint32_t>(m), t});
-            ++count;
-          }
+#pragma omp for schedule(dynamic, 1)
+    for (std::ptrdiff_t c = 0; c < n_chunks; ++c) {
+      std::vector<MeshTriangleRef>& mine = chunk_refs[c];
+      const std::size_t first = static_cast<std::size_t>(c) * kChunk;
+      for (std::size_t i = first; i < std::min(n, first + kChunk); ++i) {
+        const double reach = radius[i] + skin;
+        std::uint32_t count = 0;
+        for (std::size_t m = 0; m < meshes.size(); ++m) {
+          const Vec3 xb = poses[m].to_body(x[i]);
+          found.clear();
+          grids[m].gather(xb, reach, found);
+          std::sort(found.begin(), found.end());
+          found.erase(std::unique(found.begin(), found.end()), found.end());
+          for (std::uint32_t t : found)
+            if (near(meshes[m].mesh(), t, xb, reach)) {
+              mine.push_back({static_cast<std::uint32_t>(m), t});
+              ++count;
+            }
+        }
+        out.row_start[i + 1] = count;
       }
-      out.row_start[i + 1] = count;
     }
   }
   for (std::size_t i = 0; i < n; ++i) out.row_start[i + 1] += out.row_start[i];
   out.ref.reserve(out.row_start[n]);
-  for (const auto& b : block) out.ref.insert(out.ref.end(), b.begin(), b.end());
+  for (const auto& c : chunk_refs) out.ref.insert(out.ref.end(), c.begin(), c.end());
 }
 
 MeshCandidates brute_force_mesh_candidates(const std::vector<MeshWall>& meshes, double time,

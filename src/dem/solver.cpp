@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "dem/solver.hpp"
 
+#include <omp.h>
 #include <algorithm>
+
 #include <cstddef>
 #include <optional>
 
@@ -51,6 +53,7 @@ Solver::Solver(World& world, SolverSettings settings, SolverState state,
                  r.triangle < world_.meshes[r.mesh].mesh().num_triangles();
   if (!meshes_fit) throw RunError("checkpoint: mesh contact state does not match the meshes");
   mesh_records_.resize(candidates);
+  index_candidates_by_triangle();
 }
 
 void Solver::rebuild_neighbors() {
@@ -216,6 +219,27 @@ void Solver::rebuild_mesh_candidates(double time) {
   state_.mesh_x_at_build = p.x;
   state_.mesh_build_time = time;
   mesh_records_.resize(state_.mesh_candidates.size());
+  index_candidates_by_triangle();
+}
+
+void Solver::index_candidates_by_triangle() {
+  const MeshCandidates& cand = state_.mesh_candidates;
+  triangle_offset_.assign(1, 0);
+  for (const MeshWall& m : world_.meshes)
+    triangle_offset_.push_back(triangle_offset_.back() + m.mesh().num_triangles());
+  // A counting sort by triangle, stable in candidate order (= particle order).
+  by_triangle_start_.assign(triangle_offset_.back() + 1, 0);
+  for (const MeshTriangleRef& r : cand.ref)
+    ++by_triangle_start_[triangle_offset_[r.mesh] + r.triangle + 1];
+  for (std::size_t g = 1; g < by_triangle_start_.size(); ++g)
+    by_triangle_start_[g] += by_triangle_start_[g - 1];
+  by_triangle_.resize(cand.size());
+  std::vector<std::uint32_t> next(by_triangle_start_.begin(), by_triangle_start_.end() - 1);
+  for (std::uint32_t i = 0; i + 1 < cand.row_start.size(); ++i)
+    for (std::uint32_t k = cand.row_start[i]; k < cand.row_start[i + 1]; ++k) {
+      const MeshTriangleRef r = cand.ref[k];
+      by_triangle_[next[triangle_offset_[r.mesh] + r.triangle]++] = {k, i};
+    }
 }
 
 // The candidates hold every triangle within r + skin of a centre when they were built; they
@@ -343,87 +367,95 @@ void Solver::own_contacts(const Rolling& rolling, double dt) {
       spin_axis_[i] = w > 0.0 ? p.omega[i] * (1.0 / w) : Vec3{};
     }
   }
-#pragma omp parallel for schedule(static) reduction(+ : touching, wall_touching, mesh_touching) \
-    if (n > kMinParallel)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    const Vec3 xi = p.x[i];
-    const double ri = p.radius[i];
-    Vec3 f{}, t{};
-    for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
-      const std::uint32_t j = list_.partner[k];
-      const Vec3 d = xi - p.x[j];
-      const double dist2 = norm2(d);
-      const double rj = p.radius[j];
-      const double r_sum = ri + rj;
-      if (dist2 >= r_sum * r_sum) {
-        if (state_.pair_touching[k]) {
-          state_.pair_touching[k] = 0;
-          state_.pair_history[k] = ContactHistory{};
+  // Blocks sized by the time each thread took last step (the pile costs more than the stream).
+  const int threads = threads_for(n_particles);
+  contact_blocks_.prepare(threads);
+#pragma omp parallel num_threads(threads) reduction(+ : touching, wall_touching, mesh_touching)
+  {
+    const double started = omp_get_wtime();
+    const auto [begin, end] = contact_blocks_.share(n_particles);
+    for (std::size_t i = begin; i < end; ++i) {
+      const Vec3 xi = p.x[i];
+      const double ri = p.radius[i];
+      Vec3 f{}, t{};
+      for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
+        const std::uint32_t j = list_.partner[k];
+        const Vec3 d = xi - p.x[j];
+        const double dist2 = norm2(d);
+        const double rj = p.radius[j];
+        const double r_sum = ri + rj;
+        if (dist2 >= r_sum * r_sum) {
+          if (state_.pair_touching[k]) {
+            state_.pair_touching[k] = 0;
+            state_.pair_history[k] = ContactHistory{};
+          }
+          continue;
         }
-        continue;
-      }
-      state_.pair_touching[k] = 1;
-      ++touching;
-      const double dist = std::sqrt(dist2);
-      ContactFrame c;
-      c.n = d * (1.0 / dist);
-      c.overlap = r_sum - dist;
-      c.r_eff = ri * rj / r_sum;
-      c.m_eff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
-      // Contact point in the middle of the overlap (PHYSICS.md A4: cri = ri − δ/2).
-      c.lever_i = ri - 0.5 * c.overlap;
-      c.lever_j = rj - 0.5 * c.overlap;
-      c.omega_i = p.omega[i];
-      c.omega_j = p.omega[j];
-      if constexpr (Rolling::needs_spin_axis) {
-        c.spin_axis_i = spin_axis_[i];
-        c.spin_axis_j = spin_axis_[j];
-      }
-      c.v_rel = (p.v[i] + cross(c.omega_i, -c.lever_i * c.n)) -
-                (p.v[j] + cross(c.omega_j, c.lever_j * c.n));
-      if constexpr (Rolling::needs_inertia) {
-        // Ai et al. (2011): Ir = 1.4 (mi Ri² · mj Rj²) / (mi Ri² + mj Rj²) (PHYSICS.md A5).
-        const double ai = p.mass[i] * ri * ri, aj = p.mass[j] * rj * rj;
-        c.rolling_inertia = 1.4 * ai * aj / (ai + aj);
-      }
-      const ContactResult r = evaluate_contact(c, mt.pair(p.material[i], p.material[j]), opt,
-                                               rolling, dt, state_.pair_history[k]);
-      f += r.force;
-      t += r.torque_i;
-      state_.pair_share[k] = PartnerShare{r.force, r.torque_j};
-    }
-    for (std::size_t w = 0; w < world_.walls.size(); ++w) {
-      const PlaneWall& wall = world_.walls[w];
-      const std::size_t slot = w * n_particles + i;
-      const WallContactPoint wc = wall.contact(xi, ri);
-      if (wc.overlap <= 0.0) {
-        if (state_.wall_touching[slot]) {
-          state_.wall_touching[slot] = 0;
-          state_.wall_history[slot] = ContactHistory{};
+        state_.pair_touching[k] = 1;
+        ++touching;
+        const double dist = std::sqrt(dist2);
+        ContactFrame c;
+        c.n = d * (1.0 / dist);
+        c.overlap = r_sum - dist;
+        c.r_eff = ri * rj / r_sum;
+        c.m_eff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
+        // Contact point in the middle of the overlap (PHYSICS.md A4: cri = ri − δ/2).
+        c.lever_i = ri - 0.5 * c.overlap;
+        c.lever_j = rj - 0.5 * c.overlap;
+        c.omega_i = p.omega[i];
+        c.omega_j = p.omega[j];
+        if constexpr (Rolling::needs_spin_axis) {
+          c.spin_axis_i = spin_axis_[i];
+          c.spin_axis_j = spin_axis_[j];
         }
-        continue;
+        c.v_rel = (p.v[i] + cross(c.omega_i, -c.lever_i * c.n)) -
+                  (p.v[j] + cross(c.omega_j, c.lever_j * c.n));
+        if constexpr (Rolling::needs_inertia) {
+          // Ai et al. (2011): Ir = 1.4 (mi Ri² · mj Rj²) / (mi Ri² + mj Rj²) (PHYSICS.md A5).
+          const double ai = p.mass[i] * ri * ri, aj = p.mass[j] * rj * rj;
+          c.rolling_inertia = 1.4 * ai * aj / (ai + aj);
+        }
+        const ContactResult r = evaluate_contact(c, mt.pair(p.material[i], p.material[j]), opt,
+                                                 rolling, dt, state_.pair_history[k]);
+        f += r.force;
+        t += r.torque_i;
+        state_.pair_share[k] = PartnerShare{r.force, r.torque_j};
       }
-      state_.wall_touching[slot] = 1;
-      ++wall_touching;
-      ContactFrame c;
-      c.n = wc.normal;
-      c.overlap = wc.overlap;
-      c.r_eff = ri;
-      c.m_eff = p.mass[i];
-      c.lever_i = ri - 0.5 * wc.overlap;
-      c.omega_i = p.omega[i];
-      if constexpr (Rolling::needs_spin_axis) c.spin_axis_i = spin_axis_[i];
-      c.v_rel = p.v[i] + cross(c.omega_i, -c.lever_i * c.n) - wc.wall_velocity;
-      if constexpr (Rolling::needs_inertia) c.rolling_inertia = 1.4 * p.mass[i] * ri * ri;
-      const ContactResult r = evaluate_contact(c, mt.pair(p.material[i], wall.material), opt,
-                                               rolling, dt, state_.wall_history[slot]);
-      f += r.force;
-      t += r.torque_i;
+      for (std::size_t w = 0; w < world_.walls.size(); ++w) {
+        const PlaneWall& wall = world_.walls[w];
+        const std::size_t slot = w * n_particles + i;
+        const WallContactPoint wc = wall.contact(xi, ri);
+        if (wc.overlap <= 0.0) {
+          if (state_.wall_touching[slot]) {
+            state_.wall_touching[slot] = 0;
+            state_.wall_history[slot] = ContactHistory{};
+          }
+          continue;
+        }
+        state_.wall_touching[slot] = 1;
+        ++wall_touching;
+        ContactFrame c;
+        c.n = wc.normal;
+        c.overlap = wc.overlap;
+        c.r_eff = ri;
+        c.m_eff = p.mass[i];
+        c.lever_i = ri - 0.5 * wc.overlap;
+        c.omega_i = p.omega[i];
+        if constexpr (Rolling::needs_spin_axis) c.spin_axis_i = spin_axis_[i];
+        c.v_rel = p.v[i] + cross(c.omega_i, -c.lever_i * c.n) - wc.wall_velocity;
+        if constexpr (Rolling::needs_inertia) c.rolling_inertia = 1.4 * p.mass[i] * ri * ri;
+        const ContactResult r = evaluate_contact(c, mt.pair(p.material[i], wall.material), opt,
+                                                 rolling, dt, state_.wall_history[slot]);
+        f += r.force;
+        t += r.torque_i;
+      }
+      if (!world_.meshes.empty()) mesh_touching += mesh_contacts(i, rolling, dt, f, t);
+      p.force[i] = f;
+      p.torque[i] = t;
     }
-    if (!world_.meshes.empty()) mesh_touching += mesh_contacts(i, rolling, dt, f, t);
-    p.force[i] = f;
-    p.torque[i] = t;
+    contact_blocks_.record(omp_get_wtime() - started);
   }
+  contact_blocks_.rebalance();
   state_.counts.particle_particle = touching;
   state_.counts.particle_wall = wall_touching;
   state_.counts.particle_mesh = mesh_touching;
@@ -531,19 +563,28 @@ std::uint64_t Solver::mesh_contacts(std::size_t i, const Rolling& rolling, doubl
 
 void Solver::commit_mesh_records(double dt) {
   if (world_.meshes.empty()) return;
-  const MeshCandidates& cand = state_.mesh_candidates;
   const Particles& p = world_.particles;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    for (std::uint32_t k = cand.row_start[i]; k < cand.row_start[i + 1]; ++k) {
-      if (!state_.mesh_touching[k]) continue;
-      const WallContactRecord& rec = mesh_records_[k];
-      state_.mesh_fields[cand.ref[k].mesh].add(cand.ref[k].triangle, rec.force_on_wall,
-                                               wall_work(rec, p.v[i], p.omega[i], dt),
-                                               rec.impact_speed);
+  const std::size_t triangles = triangle_offset_.back();
+  const int threads = threads_for(state_.mesh_candidates.size());
+  commit_blocks_.run(triangles, threads, [&](std::size_t begin, std::size_t end) {
+    std::size_t m = 0;
+    for (std::size_t g = begin; g < end; ++g) {
+      while (g >= triangle_offset_[m + 1]) ++m;
+      TriangleFields& fields = state_.mesh_fields[m];
+      const std::uint32_t t = static_cast<std::uint32_t>(g - triangle_offset_[m]);
+      bool touched = false;
+      for (std::uint32_t s = by_triangle_start_[g]; s < by_triangle_start_[g + 1]; ++s) {
+        const auto [k, i] = by_triangle_[s];
+        if (!state_.mesh_touching[k]) continue;
+        const WallContactRecord& rec = mesh_records_[k];
+        fields.add(t, rec.force_on_wall, wall_work(rec, p.v[i], p.omega[i], dt), rec.impact_speed);
+        touched = true;
+      }
+      if (touched) fields.end_triangle_step(world_.meshes[m].mesh(), t, dt);
     }
+  });
   const bool close_window = (state_.steps + 1) % world_.wear.window_steps == 0;
-  for (std::size_t m = 0; m < world_.meshes.size(); ++m)
-    state_.mesh_fields[m].end_step(world_.meshes[m].mesh(), dt, close_window);
+  for (TriangleFields& fields : state_.mesh_fields) fields.end_step(dt, close_window);
 }
 
 // Pass 2, per particle: gravity and the shares of the pairs in which it is the partner, in the
@@ -551,22 +592,24 @@ void Solver::commit_mesh_records(double dt) {
 void Solver::gather_partner_shares() {
   Particles& p = world_.particles;
   const Vec3 g = world_.gravity;
-  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
-#pragma omp parallel for schedule(static) if (n > kMinParallel)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    // A clump's weight acts on the clump (reduce_to_bodies), not on each sub-sphere, whose
-    // `mass` is the clump's for the contact law.
-    Vec3 f = p.body[i] == kFreeBody ? p.force[i] + p.mass[i] * g : p.force[i];
-    Vec3 t = p.torque[i];
-    for (std::uint32_t s = list_.in_start[i]; s < list_.in_start[i + 1]; ++s) {
-      const std::uint32_t k = list_.in_pair[s];
-      if (!state_.pair_touching[k]) continue;
-      f -= state_.pair_share[k].force;
-      t += state_.pair_share[k].torque;
+  const std::size_t n = p.size();
+  const int threads = threads_for(n);
+  gather_blocks_.run(n, threads, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      // A clump's weight acts on the clump (reduce_to_bodies), not on each sub-sphere, whose
+      // `mass` is the clump's for the contact law.
+      Vec3 f = p.body[i] == kFreeBody ? p.force[i] + p.mass[i] * g : p.force[i];
+      Vec3 t = p.torque[i];
+      for (std::uint32_t s = list_.in_start[i]; s < list_.in_start[i + 1]; ++s) {
+        const std::uint32_t k = list_.in_pair[s];
+        if (!state_.pair_touching[k]) continue;
+        f -= state_.pair_share[k].force;
+        t += state_.pair_share[k].torque;
+      }
+      p.force[i] = f;
+      p.torque[i] = t;
     }
-    p.force[i] = f;
-    p.torque[i] = t;
-  }
+  });
 }
 
 }  // namespace chutewear

@@ -9,6 +9,7 @@
 #include "dem/contact_law.hpp"
 #include "dem/mesh_candidates.hpp"
 #include "dem/neighbor_list.hpp"
+#include "dem/timed_blocks.hpp"
 #include "dem/world.hpp"
 #include "wear/triangle_fields.hpp"
 
@@ -118,8 +119,11 @@ class Solver {
   void kick_bodies(double half_dt);
   /// Drift of the clumps over dt (position, orientation) and placement of their sub-spheres.
   void drift_bodies(double dt);
-  /// Commits this step's wall contact records to the per-triangle fields, in particle order,
-  /// with the velocities at the end of the step.
+  /// Lists each triangle's candidates in particle order (the commit's transpose).
+  void index_candidates_by_triangle();
+  /// Commits this step's wall contact records to the per-triangle fields, triangles in
+  /// parallel, each triangle's contacts in particle order, with the velocities at the end of
+  /// the step.
   void commit_mesh_records(double dt);
 
   World& world_;
@@ -128,8 +132,21 @@ class Solver {
   NeighborList list_;
   std::vector<Vec3> spin_axis_;  // ω/|ω| per particle, refreshed at each force evaluation
   std::vector<MeshPose> poses_;  // of each mesh at the current force evaluation
+  TimedBlocks contact_blocks_;   // the threads' shares of the contact loop,
+  TimedBlocks gather_blocks_;    // of the partner-share gather
+  TimedBlocks commit_blocks_;    // and of the wall-record commit (by triangle)
   double force_time_ = 0.0;      // time of the forces being computed (deforming walls) [s]
   std::vector<WallContactRecord> mesh_records_;  // per mesh candidate, this step's (transient)
+  // The candidates by triangle: triangles of all meshes numbered mesh after mesh from
+  // triangle_offset_[m]; those of triangle g are by_triangle_[by_triangle_start_[g] …
+  // by_triangle_start_[g + 1]), in particle order.
+  struct CandidateOf {
+    std::uint32_t candidate;  // index in the candidate list
+    std::uint32_t particle;
+  };
+  std::vector<std::uint32_t> triangle_offset_;
+  std::vector<std::uint32_t> by_triangle_start_;
+  std::vector<CandidateOf> by_triangle_;
 };
 
 }  // namespace chutewear

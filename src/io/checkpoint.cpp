@@ -16,7 +16,7 @@ namespace chutewear {
 namespace {
 
 constexpr char kMagic[8] = "CHWCKPT";
-constexpr std::uint32_t kVersion = 3;
+constexpr std::uint32_t kVersion = 4;
 
 template <class Archive, class F>
 void triangle_fields(Archive& a, F& f);
@@ -116,7 +116,6 @@ void triangle_fields(Archive& a, F& f) {
   a(f.impacts);
   a(f.impact_speed_sum);
   a(f.step_force);
-  a(f.touched);
   a(f.elapsed);
   a(f.window_elapsed);
   a(f.last_window_length);

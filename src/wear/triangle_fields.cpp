@@ -20,7 +20,6 @@ TriangleFields::TriangleFields(std::size_t n)
 
 void TriangleFields::add(std::uint32_t t, const Vec3& force_on_wall, const WallWork& work,
                          double impact_speed) {
-  if (step_force[t] == Vec3{}) touched.push_back(t);
   step_force[t] += force_on_wall;
   wear_volume[t] += work.wear_volume;
   normal_energy[t] += work.normal_energy;
@@ -31,21 +30,16 @@ void TriangleFields::add(std::uint32_t t, const Vec3& force_on_wall, const WallW
   }
 }
 
-void TriangleFields::end_step(const TriangleMesh& mesh, double dt, bool close_window) {
-  // A zero force of a touching contact leaves no trace, so `touched` may miss such a triangle
-  // and list one twice only if its force returned to exactly zero: both are harmless here.
-  std::sort(touched.begin(), touched.end());
-  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
-  for (std::uint32_t t : touched) {
-    const Vec3 f = step_force[t];
-    impulse[t] += dt * f;
-    window_impulse[t] += dt * f;
-    const auto id = TriangleId(t);
-    peak_pressure[t] =
-        std::max(peak_pressure[t], std::abs(dot(f, mesh.normal(id))) / mesh.area(id));
-    step_force[t] = Vec3{};
-  }
-  touched.clear();
+void TriangleFields::end_triangle_step(const TriangleMesh& mesh, std::uint32_t t, double dt) {
+  const Vec3 f = step_force[t];
+  impulse[t] += dt * f;
+  window_impulse[t] += dt * f;
+  const auto id = TriangleId(t);
+  peak_pressure[t] = std::max(peak_pressure[t], std::abs(dot(f, mesh.normal(id))) / mesh.area(id));
+  step_force[t] = Vec3{};
+}
+
+void TriangleFields::end_step(double dt, bool close_window) {
   elapsed += dt;
   window_elapsed += dt;
   if (close_window) {

@@ -2,8 +2,9 @@
 // What the particles did to each wall triangle: Archard wear volume, cumulative normal and
 // tangential contact energy, the force history (mean and windowed pressure and shear, peak
 // pressure) and impacts (PHYSICS.md B1, B3, B5). Contacts write per-contact records during the
-// parallel force pass; the solver commits them here once per step in particle order, so the
-// fields are free of races and the same for any thread count (DESIGN.md, two-phase buffer).
+// parallel force pass; the solver commits them here once per step, each triangle's contacts in
+// particle order (triangles in parallel), so the fields are free of races and the same for any
+// thread count (DESIGN.md, two-phase buffer).
 #pragma once
 
 #include <cstdint>
@@ -42,7 +43,6 @@ struct TriangleFields {
   std::vector<std::uint64_t> impacts;     ///< impacts counted
   std::vector<double> impact_speed_sum;   ///< Σ impact speeds [m/s]
   std::vector<Vec3> step_force;           ///< force of the current step [N] (commit buffer)
-  std::vector<std::uint32_t> touched;     ///< triangles with a contact this step (commit buffer)
   double elapsed = 0.0;                   ///< time accumulated [s]
   double window_elapsed = 0.0;            ///< time in the current window [s]
   double last_window_length = 0.0;        ///< length of the last closed window [s]
@@ -53,10 +53,14 @@ struct TriangleFields {
 
   /// Adds one contact's step to triangle t (call in a fixed order): its force on the wall (body
   /// frame), its work and, if it is a new impact, its approach speed (< 0: not an impact).
+  /// Triangles are independent: different triangles may be added to from different threads.
   void add(std::uint32_t t, const Vec3& force_on_wall, const WallWork& work, double impact_speed);
-  /// Ends a step of length dt: folds the step forces into impulses and peak pressures; closes
-  /// the averaging window when `close_window`.
-  void end_step(const TriangleMesh& mesh, double dt, bool close_window);
+  /// Ends the step of length dt on triangle t, after its contacts were added: folds its step
+  /// force into the impulses and the peak pressure.
+  void end_triangle_step(const TriangleMesh& mesh, std::uint32_t t, double dt);
+  /// Ends a step of length dt once every touched triangle's step has ended: advances the time
+  /// and closes the averaging window when `close_window`.
+  void end_step(double dt, bool close_window);
 };
 
 /// Normal pressure |F·n| / A [Pa] and shear stress |F − (F·n) n| / A [Pa] of a mean force F on

@@ -109,9 +109,11 @@ TEST(TriangleFields, WindowMeansPeaksAndImpacts) {
   const double dt = 0.1;
   // Step 1: 10 N down on triangle 0, an impact at 2 m/s; step 2: 30 N and 4 N sideways.
   f.add(0, {0, 0, -10}, {1e-9, 0.5, 0.25}, 2.0);
-  f.end_step(mesh, dt, false);
+  f.end_triangle_step(mesh, 0, dt);
+  f.end_step(dt, false);
   f.add(0, {4, 0, -30}, {1e-9, 0.5, 0.25}, -1.0);
-  f.end_step(mesh, dt, true);
+  f.end_triangle_step(mesh, 0, dt);
+  f.end_step(dt, true);
   EXPECT_DOUBLE_EQ(f.wear_volume[0], 2e-9);
   EXPECT_EQ(f.impacts[0], 1u);
   EXPECT_DOUBLE_EQ(f.impact_speed_sum[0], 2.0);
