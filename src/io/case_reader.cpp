@@ -209,9 +209,16 @@ struct CsvSphere {
   double radius = 0.0;
 };
 
-// Spheres from a CSV file whose header names at least x, y, z and radius (other columns are
-// ignored); the file is `file_node`'s value, relative to the case file. Errors name the file,
-// the line and the cell.
+// A CSV cell or header name without surrounding blanks (spaces, tabs, a Windows '\r').
+std::string trimmed(const std::string& cell) {
+  const auto first = cell.find_first_not_of(" \t\r");
+  if (first == std::string::npos) return {};
+  return cell.substr(first, cell.find_last_not_of(" \t\r") - first + 1);
+}
+
+// Spheres from a CSV file whose header names at least x, y, z and radius (any order, other
+// columns ignored; blank lines and lines starting with '#' skipped); the file is `file_node`'s
+// value, relative to the case file. Errors name the file, the line and the cell.
 std::vector<CsvSphere> read_sphere_csv(const YamlNode& file_node, const std::string& case_file,
                                        double scale) {
   const std::filesystem::path rel = file_node.text();
@@ -219,32 +226,47 @@ std::vector<CsvSphere> read_sphere_csv(const YamlNode& file_node, const std::str
       rel.is_absolute() ? rel : std::filesystem::path(case_file).parent_path() / rel;
   std::ifstream in(path);
   if (!in) file_node.check(false, "cannot open the CSV file " + path.string());
-  std::string line;
-  std::getline(in, line);
-  std::map<std::string, std::size_t> column;
-  {
-    std::stringstream header(line);
-    std::string name;
-    for (std::size_t k = 0; std::getline(header, name, ','); ++k) column[name] = k;
-  }
-  for (const char* need : {"x", "y", "z", "radius"})
-    if (!column.count(need))
-      file_node.fail(path.string() + ":1: the header lacks the column '" + need + "'");
-  std::vector<CsvSphere> out;
-  for (int line_no = 2; std::getline(in, line); ++line_no) {
-    if (line.empty()) continue;
-    const std::string where = path.string() + ":" + std::to_string(line_no) + ": ";
+  const auto split = [](const std::string& line) {
     std::vector<std::string> cells;
     std::stringstream row(line);
-    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(trimmed(cell));
+    return cells;
+  };
+  const auto skipped = [](const std::string& line) {
+    const std::string t = trimmed(line);
+    return t.empty() || t[0] == '#';
+  };
+  std::string line;
+  int line_no = 0;
+  bool have_header = false;
+  while (!have_header && std::getline(in, line)) {
+    ++line_no;
+    have_header = !skipped(line);
+  }
+  if (!have_header) file_node.fail(path.string() + ": empty (no header, no spheres)");
+  std::map<std::string, std::size_t> column;
+  {
+    const std::vector<std::string> names = split(line);
+    for (std::size_t k = 0; k < names.size(); ++k) column[names[k]] = k;
+  }
+  const std::string header_at = path.string() + ":" + std::to_string(line_no) + ": ";
+  for (const char* need : {"x", "y", "z", "radius"})
+    if (!column.count(need))
+      file_node.fail(header_at + "the header lacks the column '" + need + "'");
+  std::vector<CsvSphere> out;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (skipped(line)) continue;
+    const std::string where = path.string() + ":" + std::to_string(line_no) + ": ";
+    const std::vector<std::string> cells = split(line);
     if (cells.size() < column.size())
       file_node.fail(where + "expected " + std::to_string(column.size()) + " columns");
     const auto value = [&](const char* name) {
       const std::string& cell = cells[column.at(name)];
       char* end = nullptr;
       const double v = std::strtod(cell.c_str(), &end);
-      if (end == cell.c_str() || !std::isfinite(v))
-        file_node.fail(where + "'" + cell + "' is not a number");
+      if (cell.empty() || *end != '\0' || !std::isfinite(v))
+        file_node.fail(where + "'" + cell + "' is not a number (column " + name + ")");
       return v;
     };
     const CsvSphere s{scale * Vec3{value("x"), value("y"), value("z")}, scale * value("radius")};

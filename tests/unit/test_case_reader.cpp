@@ -219,8 +219,11 @@ class ClumpTemplateFile : public ::testing::Test {
 };
 
 TEST_F(ClumpTemplateFile, EqualsTheSameSpheresGivenInline) {
-  // Columns in any order, extra columns ignored.
-  const Case c = read("radius,x,y,z,label\n2.5,-2,0,0,a\n2,2,0,1,b\n");
+  // Columns in any order, extra columns ignored, blanks around cells, Windows line ends and
+  // comment lines.
+  const Case c = read(
+      "# a two-sphere kernel, mm\r\nradius, x, y, z, label\r\n2.5, -2, 0, 0, a\r\n"
+      "# the smaller one\n\n2,2,0,1,b\n");
   ASSERT_EQ(c.world.clump_templates.size(), 2u);
   const ClumpTemplate& a = c.world.clump_templates[0];
   const ClumpTemplate& b = c.world.clump_templates[1];
@@ -241,6 +244,7 @@ TEST_F(ClumpTemplateFile, BadFilesNameTheFileLineAndCell) {
   EXPECT_NE(error("x,y,z,radius\n0,0,0,-1\n").find("lump_mm.csv:2: radius must be > 0"),
             std::string::npos);
   EXPECT_NE(error("x,y,z,radius\n").find("no spheres"), std::string::npos);
+  EXPECT_NE(error("# only a comment\n").find("lump_mm.csv: empty"), std::string::npos);
   const std::string e = error("", replace(kClumpCase, "lump_mm.csv", "missing.csv"));
   EXPECT_NE(e.find("case.yaml:7: clumps[1].file: cannot open the CSV file"), std::string::npos)
       << e;
