@@ -101,5 +101,44 @@ class BadFactoryInput(unittest.TestCase):
                        "factories[0].material: no material of that name, got 'sand'")
 
 
+class Shortfall(unittest.TestCase):
+    """A factory asked for more than its region can take says so, with the achieved rate, on
+    stderr and in summary.json, and the run still completes."""
+
+    CASE = """name: shortfall
+materials:
+  - {preset: soybean}
+  - {preset: steel}
+time_step: {rayleigh_fraction: 0.2}
+end_time: 0.05
+factories:
+  - {name: feed, region: {box: {min: [0, 0, 0.05], max: [0.02, 0.02, 0.06]}}, material: soybean,
+     radius: 0.002, mass_rate: 5.0, insert_every: 0.01}
+walls:
+  - {kind: plane, material: steel, point: [0, 0, 0], normal: [0, 0, 1]}
+outputs: {vtk: false}
+"""
+
+    def test_the_run_reports_the_achieved_rate(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "shortfall.yaml")
+            with open(path, "w") as f:
+                f.write(self.CASE)
+            out = os.path.join(d, "out")
+            r = run("run", path, "--out", out, "--quiet")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(os.path.join(out, "summary.json")) as f:
+                s = json.load(f)
+        (feed,) = s["mass_balance"]["factories"]
+        self.assertTrue(feed["shortfall"])
+        achieved = feed["achieved_rate"]["value"]
+        # The achieved rate is the placed mass over the run, far below the 5 kg/s asked for.
+        self.assertAlmostEqual(achieved, feed["placed_mass"]["value"] / 0.05, delta=0.01 * achieved)
+        self.assertLess(achieved, 0.5)
+        said = f"factory 'feed' placed {achieved:.3g} kg/s of the requested 5 kg/s"
+        self.assertIn(said, r.stderr)
+        self.assertTrue(any(said in w for w in s["warnings"]), s["warnings"])
+
+
 if __name__ == "__main__":
     unittest.main()
