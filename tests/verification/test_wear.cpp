@@ -31,36 +31,16 @@ struct Sliding {
   std::size_t worn_triangles = 0;
 };
 
-// A sphere resting on the floor under its weight (Fn = m g, in normal equilibrium from the
-// start) is held by a "holder" that resets its tangential velocity and spin after every step,
-// while the floor's surface slides under it (belt) or the holder drags it across a static
-// floor. Either way it slides at U for T, with gross sliding Ft = μ Fn.
+// The held sliding sphere of mesh_support.hpp (slide_held_sphere).
 Sliding slide(double triangle_size, bool belt, double speed, double duration) {
-  const ScopedThreads one(1);
-  SphereOnFloor s = sphere_on_floor(kSliding, NoRolling{}, {0, 0, -kGravity}, {}, {});
-  const MaterialId floor = s.world.walls[0].material;
-  s.world.walls.clear();
-  SurfaceMotion surface;
-  const Vec3 direction = Vec3{1.0, 0.37, 0.0} / norm(Vec3{1.0, 0.37, 0.0});
-  if (belt) surface.belt_velocity = speed * direction;
-  s.world.meshes.push_back(floor_mesh(0.4, triangle_size, floor, surface));
-  s.world.particles.x[0] = {-0.1, -0.04, s.world.particles.x[0].z};
-  Particles& p = s.world.particles;
-  auto hold = [&] {
-    const Vec3 v = belt ? Vec3{} : speed * direction;
-    p.v[0] = {v.x, v.y, p.v[0].z};
-    p.omega[0] = {};
-  };
-  hold();
-  Solver solver(s.world, SolverSettings{kDt, 0.002});
-  while (solver.time() < duration - 0.5 * kDt) {
-    solver.step();
-    hold();
-  }
-  const TriangleFields& f = solver.mesh_fields(0);
-  Sliding out{sum(f.wear_volume), sum(f.tangential_energy), sum(f.normal_energy), s.mass * kGravity,
-              0};
-  for (double q : f.wear_volume) out.worn_triangles += q > 0.0;
+  Sliding out;
+  slide_held_sphere(kSliding, belt, speed, duration, triangle_size, kDt, 1,
+                    [&](const Solver& solver, const SphereOnFloor& s) {
+                      const TriangleFields& f = solver.mesh_fields(0);
+                      out = Sliding{sum(f.wear_volume), sum(f.tangential_energy),
+                                    sum(f.normal_energy), s.mass * kGravity, 0};
+                      for (double q : f.wear_volume) out.worn_triangles += q > 0.0;
+                    });
   return out;
 }
 
