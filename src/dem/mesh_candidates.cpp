@@ -101,19 +101,37 @@ bool near(const TriangleMesh& mesh, std::uint32_t t, const Vec3& xb, double reac
 
 }  // namespace
 
-void build_mesh_candidates(const std::vector<MeshWall>& meshes, double time,
-                           const std::vector<Vec3>& x, const std::vector<double>& radius,
-                           double skin, MeshCandidates& out) {
+// A mesh's grid with what it was built for.
+struct MeshCandidateFinder::Grid {
+  const TriangleMesh* mesh = nullptr;
+  std::uint64_t revision = 0;
+  double reach = 0.0;
+  TriangleGrid grid;
+};
+
+MeshCandidateFinder::MeshCandidateFinder() = default;
+MeshCandidateFinder::~MeshCandidateFinder() = default;
+MeshCandidateFinder::MeshCandidateFinder(MeshCandidateFinder&&) noexcept = default;
+MeshCandidateFinder& MeshCandidateFinder::operator=(MeshCandidateFinder&&) noexcept = default;
+
+void MeshCandidateFinder::build(const std::vector<MeshWall>& meshes, double time,
+                                const std::vector<Vec3>& x, const std::vector<double>& radius,
+                                double skin, MeshCandidates& out) {
   const std::size_t n = x.size();
   out.row_start.assign(n + 1, 0);
   out.ref.clear();
   if (meshes.empty() || n == 0) return;
   const double r_max = *std::max_element(radius.begin(), radius.end());
-  std::vector<TriangleGrid> grids;
+  const double grid_reach = r_max + skin;
+  grids_.resize(meshes.size());
   std::vector<MeshPose> poses;
-  for (const MeshWall& m : meshes) {
-    grids.emplace_back(m.mesh(), r_max + skin);
-    poses.push_back(m.pose(time));
+  for (std::size_t m = 0; m < meshes.size(); ++m) {
+    const TriangleMesh& mesh = meshes[m].mesh();
+    std::unique_ptr<Grid>& g = grids_[m];
+    if (!g || g->mesh != &mesh || g->revision != mesh.revision() || g->reach != grid_reach)
+      g = std::make_unique<Grid>(
+          Grid{&mesh, mesh.revision(), grid_reach, TriangleGrid(mesh, grid_reach)});
+    poses.push_back(meshes[m].pose(time));
   }
   // Particles are taken in chunks, dynamically (those near a mesh cost far more than those
   // away from it); each chunk lists its rows in particle order, so concatenating the chunks in
@@ -135,7 +153,7 @@ void build_mesh_candidates(const std::vector<MeshWall>& meshes, double time,
         for (std::size_t m = 0; m < meshes.size(); ++m) {
           const Vec3 xb = poses[m].to_body(x[i]);
           found.clear();
-          grids[m].gather(xb, reach, found);
+          grids_[m]->grid.gather(xb, reach, found);
           std::sort(found.begin(), found.end());
           found.erase(std::unique(found.begin(), found.end()), found.end());
           for (std::uint32_t t : found)
@@ -151,6 +169,12 @@ void build_mesh_candidates(const std::vector<MeshWall>& meshes, double time,
   for (std::size_t i = 0; i < n; ++i) out.row_start[i + 1] += out.row_start[i];
   out.ref.reserve(out.row_start[n]);
   for (const auto& c : chunk_refs) out.ref.insert(out.ref.end(), c.begin(), c.end());
+}
+
+void build_mesh_candidates(const std::vector<MeshWall>& meshes, double time,
+                           const std::vector<Vec3>& x, const std::vector<double>& radius,
+                           double skin, MeshCandidates& out) {
+  MeshCandidateFinder().build(meshes, time, x, radius, skin, out);
 }
 
 MeshCandidates brute_force_mesh_candidates(const std::vector<MeshWall>& meshes, double time,

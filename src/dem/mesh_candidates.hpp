@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "core/vec3.hpp"
@@ -27,8 +28,29 @@ struct MeshCandidates {
   std::size_t size() const { return ref.size(); }
 };
 
-/// Lists, for each sphere, every triangle of every mesh (posed at `time`) closer to its centre
-/// than radius + skin. Deterministic: the result does not depend on the number of threads.
+/// Builds the candidate lists again and again (the solver's, every few steps in fast flow),
+/// keeping each mesh's triangle grid in between: a grid is in the mesh's body frame, so it
+/// holds while the mesh moves rigidly, and is rebuilt only when the mesh's vertices moved
+/// (TriangleMesh::revision) or the reach changed (a larger particle).
+class MeshCandidateFinder {
+ public:
+  MeshCandidateFinder();
+  ~MeshCandidateFinder();
+  MeshCandidateFinder(MeshCandidateFinder&&) noexcept;
+  MeshCandidateFinder& operator=(MeshCandidateFinder&&) noexcept;
+
+  /// Lists, for each sphere, every triangle of every mesh (posed at `time`) closer to its
+  /// centre than radius + skin. Deterministic: the result does not depend on the number of
+  /// threads.
+  void build(const std::vector<MeshWall>& meshes, double time, const std::vector<Vec3>& x,
+             const std::vector<double>& radius, double skin, MeshCandidates& out);
+
+ private:
+  struct Grid;
+  std::vector<std::unique_ptr<Grid>> grids_;
+};
+
+/// One build with a fresh finder (a one-off query).
 void build_mesh_candidates(const std::vector<MeshWall>& meshes, double time,
                            const std::vector<Vec3>& x, const std::vector<double>& radius,
                            double skin, MeshCandidates& out);

@@ -193,7 +193,7 @@ void Solver::rebuild_mesh_candidates(double time) {
   if (world_.meshes.empty()) return;
   const Particles& p = world_.particles;
   MeshCandidates fresh;
-  build_mesh_candidates(world_.meshes, time, p.x, p.radius, settings_.skin, fresh);
+  mesh_finder_.build(world_.meshes, time, p.x, p.radius, settings_.skin, fresh);
   // Carry the state of candidates present in both lists over (a merge per sorted row).
   std::vector<ContactHistory> history(fresh.size());
   std::vector<std::uint8_t> touching(fresh.size(), 0);
@@ -310,7 +310,7 @@ void Solver::reduce_to_bodies() {
   Bodies& b = world_.bodies;
   const Particles& p = world_.particles;
   const std::ptrdiff_t nb = static_cast<std::ptrdiff_t>(b.size());
-#pragma omp parallel for schedule(static) if (nb > kMinParallel)
+#pragma omp parallel for schedule(static) if (parallel_bodies())
   for (std::ptrdiff_t k = 0; k < nb; ++k) {
     Vec3 f = b.mass[k] * world_.gravity, t{};
     for (std::uint32_t s = b.first[k]; s < b.first[k] + b.count[k]; ++s) {
@@ -325,7 +325,7 @@ void Solver::reduce_to_bodies() {
 void Solver::kick_bodies(double half_dt) {
   Bodies& b = world_.bodies;
   const std::ptrdiff_t nb = static_cast<std::ptrdiff_t>(b.size());
-#pragma omp parallel for schedule(static) if (nb > kMinParallel)
+#pragma omp parallel for schedule(static) if (parallel_bodies())
   for (std::ptrdiff_t k = 0; k < nb; ++k) {
     b.v[k] += (half_dt / b.mass[k]) * b.force[k];
     b.angular_momentum[k] = half_kick_angular(b.angular_momentum[k], b.torque[k], 2.0 * half_dt);
@@ -336,7 +336,7 @@ void Solver::kick_bodies(double half_dt) {
 void Solver::drift_bodies(double dt) {
   Bodies& b = world_.bodies;
   const std::ptrdiff_t nb = static_cast<std::ptrdiff_t>(b.size());
-#pragma omp parallel for schedule(static) if (nb > kMinParallel)
+#pragma omp parallel for schedule(static) if (parallel_bodies())
   for (std::ptrdiff_t k = 0; k < nb; ++k) {
     if (dt > 0.0) {
       b.x[k] += dt * b.v[k];

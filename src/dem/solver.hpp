@@ -9,6 +9,7 @@
 #include "dem/contact_law.hpp"
 #include "dem/mesh_candidates.hpp"
 #include "dem/neighbor_list.hpp"
+#include "dem/parallel.hpp"
 #include "dem/timed_blocks.hpp"
 #include "dem/world.hpp"
 #include "wear/triangle_fields.hpp"
@@ -115,6 +116,11 @@ class Solver {
   void gather_partner_shares();
   /// Sums the sub-spheres' forces and torques onto their clumps (PHYSICS.md A8) plus gravity.
   void reduce_to_bodies();
+  /// The clump loops run in parallel by their sub-spheres' count (a clump's work is that of
+  /// placing its sub-spheres, each with a rotation).
+  bool parallel_bodies() const {
+    return static_cast<std::ptrdiff_t>(world_.particles.size()) > kMinParallel;
+  }
   /// Half kick of the clumps (translation and NO_SQUISH angular momentum), with the new ω.
   void kick_bodies(double half_dt);
   /// Drift of the clumps over dt (position, orientation) and placement of their sub-spheres.
@@ -130,12 +136,13 @@ class Solver {
   SolverSettings settings_;
   SolverState state_;
   NeighborList list_;
-  std::vector<Vec3> spin_axis_;  // ω/|ω| per particle, refreshed at each force evaluation
-  std::vector<MeshPose> poses_;  // of each mesh at the current force evaluation
-  TimedBlocks contact_blocks_;   // the threads' shares of the contact loop,
-  TimedBlocks gather_blocks_;    // of the partner-share gather
-  TimedBlocks commit_blocks_;    // and of the wall-record commit (by triangle)
-  double force_time_ = 0.0;      // time of the forces being computed (deforming walls) [s]
+  std::vector<Vec3> spin_axis_;      // ω/|ω| per particle, refreshed at each force evaluation
+  std::vector<MeshPose> poses_;      // of each mesh at the current force evaluation
+  MeshCandidateFinder mesh_finder_;  // keeps the meshes' grids between candidate builds
+  TimedBlocks contact_blocks_;       // the threads' shares of the contact loop,
+  TimedBlocks gather_blocks_;        // of the partner-share gather
+  TimedBlocks commit_blocks_;        // and of the wall-record commit (by triangle)
+  double force_time_ = 0.0;          // time of the forces being computed (deforming walls) [s]
   std::vector<WallContactRecord> mesh_records_;  // per mesh candidate, this step's (transient)
   // The candidates by triangle: triangles of all meshes numbered mesh after mesh from
   // triangle_offset_[m]; those of triangle g are by_triangle_[by_triangle_start_[g] …

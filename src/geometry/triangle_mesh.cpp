@@ -468,6 +468,7 @@ void TriangleMesh::move_vertices(std::span<const Vec3> positions) {
     throw RunError("mesh " + name_ + ": " + std::to_string(positions.size()) +
                    " vertex positions given for " + std::to_string(vertices_.size()) + " vertices");
   vertices_.assign(positions.begin(), positions.end());
+  ++revision_;
   compute_normals_and_areas();
   compute_edge_normals();
   // The tie of each coplanar edge (step 7 of build_mesh): the higher triangle takes the exact

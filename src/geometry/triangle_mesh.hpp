@@ -155,6 +155,9 @@ class TriangleMesh {
   /// (the FEM's, a fraction of a degree), not for a change of shape. Throws RunError when the
   /// count differs.
   void move_vertices(std::span<const Vec3> positions);
+  /// How many times the vertices moved (move_vertices): what is built on the positions (a
+  /// search grid) is current while this is unchanged.
+  std::uint64_t revision() const { return revision_; }
 
  private:
   TriangleMesh() = default;
@@ -176,6 +179,7 @@ class TriangleMesh {
 
   std::string name_;
   std::vector<Vec3> vertices_;
+  std::uint64_t revision_ = 0;
   std::vector<Triangle> triangles_;
   std::vector<Vec3> normals_;
   std::vector<double> areas_;

@@ -90,14 +90,31 @@ TEST(MeshCandidates, MatchBruteForceForMovingMeshes) {
     x.push_back(s.position);
     r.push_back(s.radius);
   }
-  for (double t : {0.0, 0.7}) {
+  // One finder throughout, as the solver keeps it: its grids must follow the rigid motion
+  // (they need not change), a deformation of the disc (they must) and a larger particle.
+  MeshCandidateFinder finder;
+  const auto check = [&](double t) {
     MeshCandidates grid;
-    build_mesh_candidates(meshes, t, x, r, 0.003, grid);
+    finder.build(meshes, t, x, r, 0.003, grid);
     const MeshCandidates brute = brute_force_mesh_candidates(meshes, t, x, r, 0.003);
-    EXPECT_EQ(grid.row_start, brute.row_start);
-    EXPECT_EQ(grid.ref, brute.ref);
+    EXPECT_EQ(grid.row_start, brute.row_start) << "t = " << t;
+    EXPECT_EQ(grid.ref, brute.ref) << "t = " << t;
     EXPECT_GT(grid.size(), 100u);
-  }
+    return grid.size();
+  };
+  check(0.0);
+  const std::size_t before = check(0.7);
+  // The disc rises by 3 cm (far more than an elastic deformation, so the old grid would miss).
+  MeshDeformation lift;
+  lift.from.assign(meshes[1].mesh().num_vertices(), Vec3{});
+  lift.to.assign(lift.from.size(), Vec3{0.0, 0.0, 0.03});
+  lift.t0 = 0.7;
+  lift.t1 = 0.8;
+  meshes[1].set_deformation(lift);
+  meshes[1].deform_to(0.8);
+  EXPECT_NE(check(0.8), before);
+  r[0] = 0.02;  // a larger particle: a larger reach
+  check(0.8);
 }
 
 TEST(TriangleFields, WindowMeansPeaksAndImpacts) {
