@@ -4,6 +4,7 @@
 #include <omp.h>
 #include <algorithm>
 
+#include <cmath>
 #include <cstddef>
 #include <optional>
 
@@ -14,7 +15,16 @@
 
 namespace chutewear {
 
+double adaptive_skin(const SolverSettings& s, double max_speed) {
+  if (!(s.max_skin > s.skin)) return s.skin;
+  const double wanted = 2.0 * kStepsPerRebuild * max_speed * s.dt;
+  double level = s.skin;
+  while (level < wanted && level < s.max_skin) level *= std::sqrt(2.0);
+  return std::min(level, s.max_skin);
+}
+
 Solver::Solver(World& world, SolverSettings settings) : world_(world), settings_(settings) {
+  state_.skin = state_.mesh_skin = settings_.skin;
   state_.wall_history.assign(world_.walls.size() * world_.particles.size(), ContactHistory{});
   state_.wall_touching.assign(state_.wall_history.size(), 0);
   for (const MeshWall& m : world_.meshes) state_.mesh_fields.emplace_back(m.mesh().num_triangles());
@@ -31,7 +41,7 @@ Solver::Solver(World& world, SolverSettings settings, SolverState state,
   const Particles& p = world_.particles;
   if (neighbor_positions.size() != p.size())
     throw RunError("checkpoint: neighbour positions do not match the particle count");
-  build_neighbor_list(neighbor_positions, p.radius, settings_.skin, list_, p.body);
+  build_neighbor_list(neighbor_positions, p.radius, state_.skin, list_, p.body);
   const std::size_t pairs = list_.pair_count(), walls = world_.walls.size() * p.size();
   if (state_.pair_touching.size() != pairs || state_.pair_history.size() != pairs ||
       state_.pair_share.size() != pairs || state_.wall_touching.size() != walls ||
@@ -58,8 +68,15 @@ Solver::Solver(World& world, SolverSettings settings, SolverState state,
 
 void Solver::rebuild_neighbors() {
   const Particles& p = world_.particles;
+  if (settings_.max_skin > settings_.skin) {
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
+    double v2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : v2) if (n > kMinParallel)
+    for (std::ptrdiff_t i = 0; i < n; ++i) v2 = std::max(v2, norm2(p.v[i]));
+    state_.skin = adaptive_skin(settings_, std::sqrt(v2));
+  }
   NeighborList fresh;
-  build_neighbor_list(p.x, p.radius, settings_.skin, fresh, p.body);
+  build_neighbor_list(p.x, p.radius, state_.skin, fresh, p.body);
   // Carry the history of pairs present in both lists over (rows are sorted by partner, so a
   // merge per row finds them); new pairs start with an empty history.
   std::vector<ContactHistory> history(fresh.pair_count());
@@ -193,7 +210,8 @@ void Solver::rebuild_mesh_candidates(double time) {
   if (world_.meshes.empty()) return;
   const Particles& p = world_.particles;
   MeshCandidates fresh;
-  mesh_finder_.build(world_.meshes, time, p.x, p.radius, settings_.skin, fresh);
+  state_.mesh_skin = state_.skin;
+  mesh_finder_.build(world_.meshes, time, p.x, p.radius, state_.mesh_skin, fresh);
   // Carry the state of candidates present in both lists over (a merge per sorted row).
   std::vector<ContactHistory> history(fresh.size());
   std::vector<std::uint8_t> touching(fresh.size(), 0);
@@ -249,7 +267,7 @@ bool Solver::mesh_candidates_outdated(double time) const {
   double mesh_moved = 0.0;
   for (const MeshWall& m : world_.meshes)
     mesh_moved = std::max(mesh_moved, m.max_displacement(state_.mesh_build_time, time));
-  const double allowed = settings_.skin - mesh_moved;
+  const double allowed = state_.mesh_skin - mesh_moved;
   if (allowed <= 0.0) return true;
   const Particles& p = world_.particles;
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());

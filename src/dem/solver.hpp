@@ -19,8 +19,21 @@ namespace chutewear {
 /// Numerical settings of a run.
 struct SolverSettings {
   double dt = 0.0;    ///< time step [s]
-  double skin = 0.0;  ///< neighbour-list skin [m]
+  double skin = 0.0;  ///< neighbour-list and mesh-candidate skin [m]; the smallest if it adapts
+  /// Largest skin [m]: above `skin`, the skin adapts to the flow at each rebuild (adaptive_skin);
+  /// at or below it, the skin stays `skin`.
+  double max_skin = 0.0;
 };
+
+/// Neighbour-list rebuilds aim at one per this many steps in adaptive mode.
+inline constexpr double kStepsPerRebuild = 10.0;
+
+/// The skin for lists built now, in adaptive mode (numerics only, no physics): the fastest
+/// sphere should take kStepsPerRebuild steps to move half of it, 2 K v_max Δt, rounded up to
+/// a level skin·√2^k so that it changes seldom (the mesh grids are kept while it stays), and
+/// kept within [skin, max_skin]. Results do not depend on the skin (only touching pairs
+/// contribute, in a fixed order); the speed does.
+double adaptive_skin(const SolverSettings& s, double max_speed);
 
 /// Counters of the last force evaluation.
 struct ContactCounts {
@@ -43,6 +56,8 @@ struct SolverState {
   double time = 0.0;  ///< s
   std::uint64_t steps = 0;
   std::uint64_t rebuilds = 0;
+  double skin = 0.0;       ///< skin of the current neighbour list [m]
+  double mesh_skin = 0.0;  ///< skin of the current mesh candidates [m]
   ContactCounts counts;
   std::vector<std::uint8_t> pair_touching;
   std::vector<ContactHistory> pair_history;

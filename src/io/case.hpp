@@ -65,7 +65,8 @@ struct Case {
   std::uint64_t fingerprint = 0;  ///< hash of the case text; a checkpoint belongs to one case
   World world;
   TimeStepSpec time_step;
-  double skin = 0.0;      ///< neighbour-list skin [m]
+  double skin = 0.0;      ///< neighbour-list skin [m], the smallest if it adapts
+  double max_skin = 0.0;  ///< largest adaptive skin [m] (≤ skin: fixed; SolverSettings)
   double end_time = 0.0;  ///< s
   OutputSettings outputs;
   WearSettings wear;

@@ -559,12 +559,15 @@ void read_run(const YamlNode& root, Case& c) {
     r_min = *std::min_element(c.world.particles.radius.begin(), c.world.particles.radius.end());
   for (std::size_t k = 0; k < c.factories.size(); ++k)
     r_min = std::min(r_min, smallest_contact_radius(c, k));
-  // Default skin half the smallest radius: rebuilds every few steps at most in fast flow, and
-  // few candidates per sphere in dense packing.
+  // A given skin is kept. The default adapts to the flow (adaptive_skin): half the smallest
+  // radius in a slow, dense bed (few candidates per sphere), up to twice it in fast flow (a
+  // rebuild every ~10 steps instead of every 3 in a transfer chute's stream).
   c.skin = ts.has("skin") ? ts["skin"].positive() : 0.5 * r_min;
+  c.max_skin = ts.has("skin") ? c.skin : 2.0 * r_min;
   c.end_time = root["end_time"].positive();
   c.echo["end_time"] = with_unit(c.end_time, "s");
   c.echo["skin"] = with_unit(c.skin, "m");
+  if (c.max_skin > c.skin) c.echo["max_skin"] = with_unit(c.max_skin, "m");
 }
 
 // The averaging window is kept in seconds here; the runner turns it into steps.

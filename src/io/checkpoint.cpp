@@ -16,7 +16,7 @@ namespace chutewear {
 namespace {
 
 constexpr char kMagic[8] = "CHWCKPT";
-constexpr std::uint32_t kVersion = 4;
+constexpr std::uint32_t kVersion = 5;
 
 template <class Archive, class F>
 void triangle_fields(Archive& a, F& f);
@@ -159,6 +159,8 @@ void fields(Archive& a, C& c) {
   a(s.time);
   a(s.steps);
   a(s.rebuilds);
+  a(s.skin);
+  a(s.mesh_skin);
   a(s.counts);
   a(s.pair_touching);
   a(s.pair_history);

@@ -87,7 +87,8 @@ void restore(const Checkpoint& ck, Case& c, const std::string& dir, double dt, R
   run.solver.reset();
   run.out.reset();
   run.out.emplace(dir, c, ck);
-  run.solver.emplace(c.world, SolverSettings{dt, c.skin}, ck.solver, ck.neighbor_positions);
+  run.solver.emplace(c.world, SolverSettings{dt, c.skin, c.max_skin}, ck.solver,
+                     ck.neighbor_positions);
   sources.restore(ck.sources);
   run.frames_written = ck.frames_written;
   run.rows_written = ck.rows_written;
@@ -161,7 +162,7 @@ nlohmann::json run_case(Case& c, const RunOptions& options, Diagnostics& diag) {
                                   (run.solver->time() + 0.5 * dt) / c.outputs.checkpoint_interval));
   } else {
     run.out.emplace(options.out_dir, c);
-    run.solver.emplace(c.world, SolverSettings{dt, c.skin});
+    run.solver.emplace(c.world, SolverSettings{dt, c.skin, c.max_skin});
   }
   // The coupled chute: every interval starts from a snapshot it can be rerun from.
   const bool coupled = c.chute && c.chute->mode != CouplingMode::none;

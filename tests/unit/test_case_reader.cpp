@@ -59,7 +59,15 @@ TEST(CaseReader, ValidCaseParses) {
   EXPECT_EQ(c.world.walls.size(), 1u);
   EXPECT_EQ(c.name, "t");
   EXPECT_DOUBLE_EQ(*c.time_step.rayleigh_fraction, 0.2);
-  EXPECT_DOUBLE_EQ(c.skin, 0.001);  // default: half the smallest radius
+  // Default: adaptive, from half the smallest radius up to twice it.
+  EXPECT_DOUBLE_EQ(c.skin, 0.001);
+  EXPECT_DOUBLE_EQ(c.max_skin, 0.004);
+  // A given skin stays fixed.
+  const Case fixed = read_case_text(
+      replace(kValid, "  rayleigh_fraction: 0.2", "  rayleigh_fraction: 0.2\n  skin: 0.0005"),
+      "case.yaml");
+  EXPECT_DOUBLE_EQ(fixed.skin, 0.0005);
+  EXPECT_DOUBLE_EQ(fixed.max_skin, 0.0005);
 }
 
 TEST(CaseReader, ErrorsNameFileLineKeyAndValue) {

@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <cmath>
 #include <set>
 
 #include "dem/fill.hpp"
 #include "dem/neighbor_list.hpp"
+#include "dem/solver.hpp"
 
 namespace chutewear {
 namespace {
@@ -150,6 +152,21 @@ TEST(NeighborList, OutdatedOnlyAfterHalfTheSkin) {
   EXPECT_FALSE(neighbor_list_outdated(moved, l));
   moved[3].x += 0.00002;
   EXPECT_TRUE(neighbor_list_outdated(moved, l));
+}
+
+// The adaptive skin: the fastest sphere takes ~10 steps to cross half of it, in levels of √2
+// from the smallest skin, within [skin, max_skin]; a fixed skin never moves.
+TEST(AdaptiveSkin, FollowsTheFastestSphereInLevelsWithinItsBounds) {
+  const SolverSettings s{1e-5, 0.001, 0.004};
+  EXPECT_DOUBLE_EQ(adaptive_skin(s, 0.0), 0.001);  // at rest: the smallest
+  EXPECT_DOUBLE_EQ(adaptive_skin(s, 1.0), 0.001);  // 2·10·1·1e-5 = 2e-4 < 1e-3
+  // 6 m/s wants 1.2e-3: the next level up, √2 mm, so it moves ≤ skin/2 in ≥ 10 steps.
+  const double fast = adaptive_skin(s, 6.0);
+  EXPECT_NEAR(fast, 0.001 * std::sqrt(2.0), 1e-15);
+  EXPECT_GE(0.5 * fast / (6.0 * s.dt), kStepsPerRebuild);
+  EXPECT_DOUBLE_EQ(adaptive_skin(s, 1000.0), 0.004);                     // capped
+  EXPECT_DOUBLE_EQ(adaptive_skin({1e-5, 0.001, 0.001}, 1000.0), 0.001);  // fixed
+  EXPECT_DOUBLE_EQ(adaptive_skin({1e-5, 0.001, 0.0}, 1000.0), 0.001);    // fixed
 }
 
 }  // namespace
