@@ -147,13 +147,13 @@ def main():
             ns = len(tmpl["spheres_principal_frame_m"])
             rows.append((mat, ns, cores, statistics.median(cw), statistics.median(lg)))
     print("| material | spheres/clump | cores | chutewear [s] | LIGGGHTS [s] | ratio | "
-          "chutewear [M clump-steps/s] | chutewear [M sub-sphere-steps/s] |")
-    print("|---|---|---|---|---|---|---|---|")
+          "chutewear [M clump-steps/s] | LIGGGHTS [M clump-steps/s] | "
+          "chutewear [M sub-sphere-steps/s] |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for mat, ns, cores, cw, lg in rows:
-        cs = a.clumps * a.steps / cw
-        print("| %s | %d | %d | %.2f | %.2f | %.2f | %.3f | %.2f |" % (mat, ns, cores, cw, lg, lg / cw,
-                                                                     cs / 1e6, cs * ns / 1e6))
-
+        cs, ls = a.clumps * a.steps / cw, a.clumps * a.steps / lg
+        print("| %s | %d | %d | %.2f | %.2f | %.2f | %.3f | %.3f | %.2f |" %
+              (mat, ns, cores, cw, lg, lg / cw, cs / 1e6, ls / 1e6, cs * ns / 1e6))
 
 if __name__ == "__main__":
     main()
