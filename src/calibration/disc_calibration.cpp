@@ -51,14 +51,14 @@ struct DemEvaluator {
     wall.resize(first + points.size());
     run_parallel(points.size(), c.workers, [&](std::size_t i) {
       DiscTesterParams p = c.rig;
-      p.coefficients = coefficients_at(c, points[i]);
+      p.grains.coefficients = coefficients_at(c, points[i]);
       const auto t0 = std::chrono::steady_clock::now();
       out[i] = run_disc_point(p, c.file, dir + "/runs/" + run_name(first + i), false);
       const std::lock_guard lock(m);
       wall[first + i] = seconds_since(t0);
       std::ostringstream line;
       line << "run " << run_name(first + i) << " (" << ++done
-           << " done): " << coefficients_json(p.coefficients).dump() << ", rise "
+           << " done): " << coefficients_json(p.grains.coefficients).dump() << ", rise "
            << std::setprecision(3) << 1e3 * profile_rise(out[i].mean) << " mm"
            << (out[i].steady ? "" : ", NOT steady") << ", " << std::setprecision(3)
            << wall[first + i] << " s";
@@ -104,7 +104,7 @@ json calibrate_disc(const DiscCalibration& c, const std::string& out_dir, const 
   const std::vector<double> u_conf =
       surrogate_optimum(r.evaluations, c.measured, r.evaluations[r.best].u);
   DiscTesterParams conf_rig = c.rig;
-  conf_rig.coefficients = coefficients_at(c, u_conf);
+  conf_rig.grains.coefficients = coefficients_at(c, u_conf);
   const auto t_conf = std::chrono::steady_clock::now();
   const SteadyProfile confirm = run_disc_point(conf_rig, c.file, out_dir + "/confirmation", true);
   const double confirm_wall = seconds_since(t_conf);
@@ -112,9 +112,9 @@ json calibrate_disc(const DiscCalibration& c, const std::string& out_dir, const 
   const bool confirmed_best = confirm_error <= r.evaluations[r.best].error;
   const double best_error = confirmed_best ? confirm_error : r.evaluations[r.best].error;
   DiscTesterParams best_rig = c.rig;
-  best_rig.coefficients =
-      confirmed_best ? conf_rig.coefficients : coefficients_at(c, r.evaluations[r.best].u);
-  const FrictionCoefficients best = best_rig.coefficients;
+  best_rig.grains.coefficients =
+      confirmed_best ? conf_rig.grains.coefficients : coefficients_at(c, r.evaluations[r.best].u);
+  const FrictionCoefficients best = best_rig.grains.coefficients;
   const Identifiability& id = r.identifiability;
   json params = json::array();
   for (std::size_t k = 0; k < c.parameters.size(); ++k) {
@@ -142,12 +142,12 @@ json calibrate_disc(const DiscCalibration& c, const std::string& out_dir, const 
   const json out = {{"calibration", "disc"},
                     {"config", c.file},
                     {"measured", c.measured_path},
-                    {"material", c.rig.material},
+                    {"material", c.rig.grains.material},
                     {"best", coefficients_json(best)},
                     {"error_m", best_error},
                     {"best_is_confirmation", confirmed_best},
                     {"confirmation",
-                     {{"coefficients", coefficients_json(conf_rig.coefficients)},
+                     {{"coefficients", coefficients_json(conf_rig.grains.coefficients)},
                       {"error_m", confirm_error},
                       {"steady", confirm.steady},
                       {"half_difference_m", confirm.half_difference},
@@ -176,8 +176,8 @@ json calibrate_disc(const DiscCalibration& c, const std::string& out_dir, const 
   for (const auto& n : not_pinned) comment << ' ' << n;
   if (not_pinned.empty()) comment << " none";
   comment << "\nPut these keys at the top of a case (without materials/interactions of its own).";
-  write_file_atomically(out_dir + "/material.yaml",
-                        material_fragment(c.rig.material, best, std::nullopt, comment.str()));
+  write_file_atomically(out_dir + "/material.yaml", material_fragment(c.rig.grains.material, best,
+                                                                      std::nullopt, comment.str()));
   write_file_atomically(out_dir + "/calibration.json", out.dump(2) + "\n");
   return out;
 }
@@ -189,8 +189,8 @@ json simulate_disc_profile(const DiscCalibration& c, const std::string& out_dir)
   Profile p = s.mean;
   for (double& v : p.sigma) v /= std::sqrt(static_cast<double>(s.frames));
   write_file_atomically(out_dir + "/profile.csv", profile_csv(p));
-  const json out = {{"coefficients", coefficients_json(c.rig.coefficients)},
-                    {"material", c.rig.material},
+  const json out = {{"coefficients", coefficients_json(c.rig.grains.coefficients)},
+                    {"material", c.rig.grains.material},
                     {"grains", disc_tester_grain_count(c.rig)},
                     {"frames", s.frames},
                     {"steady", s.steady},

@@ -69,7 +69,8 @@ DiscCalibration read_disc_calibration(const std::string& path, bool need_measure
     }
     list->check(!c.parameters.empty(), "name at least one coefficient to search");
   } else {
-    for (const char* name : kNames) c.parameters.push_back(table2_range(c.rig.material, name));
+    for (const char* name : kNames)
+      c.parameters.push_back(table2_range(c.rig.grains.material, name));
   }
   const int d = static_cast<int>(c.parameters.size());
   c.search.samples = 4 * d;
@@ -93,7 +94,7 @@ DiscCalibration read_disc_calibration(const std::string& path, bool need_measure
 }
 
 FrictionCoefficients coefficients_at(const DiscCalibration& c, const std::vector<double>& u) {
-  FrictionCoefficients f = c.rig.coefficients;
+  FrictionCoefficients f = c.rig.grains.coefficients;
   for (std::size_t k = 0; k < c.parameters.size(); ++k) {
     const ParameterRange& p = c.parameters[k];
     coefficient(f, p.name) = p.lo + u[k] * (p.hi - p.lo);

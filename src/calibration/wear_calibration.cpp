@@ -172,7 +172,7 @@ json calibrate_wear(const std::string& path, double measured_mm_h, const std::st
   const json out = {
       {"calibration", "wear"},
       {"config", path},
-      {"material", p.material},
+      {"material", p.grains.material},
       {"measured_rate_mm_h", measured_mm_h},
       {"reference_archard_1_Pa", p.archard_reference},
       {"simulated_rate_mm_h", sim_mm_h},
@@ -197,8 +197,9 @@ json calibrate_wear(const std::string& path, double measured_mm_h, const std::st
           << " mm/h at W_ref = " << p.archard_reference << " 1/Pa -> W = " << w << " 1/Pa.\n"
           << "Friction coefficients: those of the wear tester's configuration.\n"
           << "Put these keys at the top of a case (without materials/interactions of its own).";
-  write_file_atomically(out_dir + "/material.yaml",
-                        material_fragment(p.material, p.coefficients, w, comment.str()));
+  write_file_atomically(
+      out_dir + "/material.yaml",
+      material_fragment(p.grains.material, p.grains.coefficients, w, comment.str()));
   write_file_atomically(out_dir + "/calibration.json", out.dump(2) + "\n");
   return out;
 }

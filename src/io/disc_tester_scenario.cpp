@@ -2,11 +2,11 @@
 #include "io/disc_tester_scenario.hpp"
 
 #include <cmath>
-#include <iomanip>
 #include <numbers>
 #include <sstream>
 
 #include "dem/material_presets.hpp"
+#include "io/yaml_text.hpp"
 
 namespace chutewear {
 namespace {
@@ -14,12 +14,6 @@ namespace {
 constexpr double kGravity = 9.81;  // m/s²
 // The paper's rig (Ye et al. 2021, Section 4.1): D1 = 190 mm, h = 168 mm, D2 = 20 mm, 200 rpm.
 constexpr double kPaperDisc = 0.190, kPaperWall = 0.168, kPaperAxis = 0.020, kPaperRpm = 200.0;
-
-std::string num(double v) {
-  std::ostringstream s;
-  s << std::setprecision(10) << v;
-  return s.str();
-}
 
 void read_coefficients(const YamlNode& c, FrictionCoefficients& f) {
   c.allow_only({"mu_s_pp", "mu_r_pp", "mu_s_pg", "mu_r_pg"});
@@ -54,8 +48,8 @@ void read_rig(const YamlNode& r, DiscTesterParams& p) {
   if (const auto v = r.find("segments")) p.segments = v->count_in(8, 1000);
   if (const auto v = r.find("seed")) p.seed = v->count();
   if (p.axis_diameter >= p.disc_diameter)
-    r.fail("axis_diameter " + num(p.axis_diameter) + " m must be smaller than disc_diameter " +
-           num(p.disc_diameter) + " m");
+    r.fail("axis_diameter " + yaml_number(p.axis_diameter) +
+           " m must be smaller than disc_diameter " + yaml_number(p.disc_diameter) + " m");
 }
 
 void read_measure(const YamlNode& m, SurfaceMeasure& s) {
@@ -66,11 +60,6 @@ void read_measure(const YamlNode& m, SurfaceMeasure& s) {
   if (const auto v = m.find("rods")) s.rods = v->count_in(1, 1000);
   if (const auto v = m.find("rod_radius")) s.rod_radius = v->positive();
   if (const auto v = m.find("steady_tolerance")) s.tolerance = v->positive();
-}
-
-double grain_volume(const DiscTesterParams& p) {
-  if (p.clump.empty()) return 4.0 / 3.0 * std::numbers::pi * std::pow(p.sphere_radius, 3);
-  return preset_clump_template(bulk_material_preset(p.clump)).volume;
 }
 
 }  // namespace
@@ -106,94 +95,102 @@ DiscTesterParams read_disc_tester(const YamlNode& root) {
                    "measure", "calibration"});
   DiscTesterParams p;
   if (const auto n = root.find("name")) p.name = n->text();
-  const TesterGrains grains = read_tester_grains(root, p.material);
-  p.material = grains.material;
-  p.clump = grains.clump;
-  p.sphere_radius = grains.sphere_radius;
-  p.coefficients = grains.coefficients;
+  p.grains = read_tester_grains(root, p.grains.material);
   const YamlNode rig = root.find("rig") ? root["rig"] : YamlNode::load_string("{}", root.file());
   read_rig(rig, p);
   if (const auto v = root.find("end_time")) p.end_time = v->positive();
   if (const auto m = root.find("measure")) read_measure(*m, p.measure);
-  const double r = disc_tester_grain_radius(p);
+  const double r = p.grains.radius();
   if (p.measure.rod_radius == 0.0) p.measure.rod_radius = r;
   if (p.measure.tolerance == 0.0) p.measure.tolerance = 0.25 * r;
   if (p.gap >= r)
-    root.fail("rig.gap " + num(p.gap) + " m must be smaller than the grain radius " + num(r) +
-              " m, or grains fall between the disc and the tube");
+    root.fail("rig.gap " + yaml_number(p.gap) + " m must be smaller than the grain radius " +
+              yaml_number(r) + " m, or grains fall between the disc and the tube");
   if (p.measure.from + 2.0 * p.measure.every > p.end_time)
-    root.fail("measure.from " + num(p.measure.from) +
+    root.fail("measure.from " + yaml_number(p.measure.from) +
               " s leaves fewer than three frames before "
               "end_time " +
-              num(p.end_time) + " s");
+              yaml_number(p.end_time) + " s");
   if (disc_tester_grain_count(p) < 10)
     root.fail("the rig holds fewer than 10 grains at this fill; make it larger");
   return p;
 }
 
-double disc_tester_grain_radius(const DiscTesterParams& p) {
-  return p.clump.empty() ? p.sphere_radius : 0.5 * bulk_material_preset(p.clump).length;
+double TesterGrains::volume() const {
+  if (clump.empty()) return 4.0 / 3.0 * std::numbers::pi * std::pow(sphere_radius, 3);
+  return preset_clump_template(bulk_material_preset(clump)).volume;
+}
+
+double TesterGrains::radius() const {
+  return clump.empty() ? sphere_radius : 0.5 * bulk_material_preset(clump).length;
+}
+
+std::string TesterGrains::clumps_yaml() const {
+  return clump.empty() ? "" : "clumps:\n  - {name: grain, preset: " + clump + "}\n";
+}
+
+std::string TesterGrains::factory_yaml() const {
+  return "    material: " + material + "\n" +
+         (clump.empty() ? "    radius: " + yaml_number(sphere_radius) + "\n"
+                        : "    clump: grain\n");
 }
 
 std::uint64_t disc_tester_grain_count(const DiscTesterParams& p) {
   const double r_tube = 0.5 * p.disc_diameter + p.gap, r_axis = 0.5 * p.axis_diameter;
   const double annulus = std::numbers::pi * (r_tube * r_tube - r_axis * r_axis) * p.wall_height;
-  return static_cast<std::uint64_t>(std::llround(p.fill * annulus * p.packing / grain_volume(p)));
+  return static_cast<std::uint64_t>(std::llround(p.fill * annulus * p.packing / p.grains.volume()));
 }
 
 std::string disc_tester_case_text(const DiscTesterParams& p, const std::string& source) {
   const double r_disc = 0.5 * p.disc_diameter, r_tube = r_disc + p.gap;
   const double r_axis = 0.5 * p.axis_diameter, h = p.wall_height;
-  const double r_grain = disc_tester_grain_radius(p);
+  const double r_grain = p.grains.radius();
   const double omega = p.rpm * 2.0 * std::numbers::pi / 60.0;
   const double froude = omega * omega * r_disc / kGravity;
   const std::uint64_t n = disc_tester_grain_count(p);
-  const FrictionCoefficients& f = p.coefficients;
+  const FrictionCoefficients& f = p.grains.coefficients;
+  const std::string& m = p.grains.material;
   const std::string spin =
-      "surface_rotation: {axis_point: [0, 0, 0], axis: [0, 0, 1], rpm: " + num(p.rpm) + "}";
+      "surface_rotation: {axis_point: [0, 0, 0], axis: [0, 0, 1], rpm: " + yaml_number(p.rpm) + "}";
   std::ostringstream y;
   y << "# Generated by chutewear from the disc_tester scenario " << source << "\n"
-    << "# (docs/calibration.md; Ye et al. 2021, Section 4.1). Scale " << num(p.scale)
-    << " of the paper's rig: disc " << num(p.disc_diameter) << " m at " << num(p.rpm)
-    << " rpm\n# (Froude number w^2 R / g = " << num(froude) << "), tube " << num(2.0 * r_tube)
-    << " m, wall " << num(h) << " m, axis " << num(p.axis_diameter) << " m; " << n
-    << " grains fill " << num(p.fill) << " of the annulus at packing " << num(p.packing) << ".\n"
+    << "# (docs/calibration.md; Ye et al. 2021, Section 4.1). Scale " << yaml_number(p.scale)
+    << " of the paper's rig: disc " << yaml_number(p.disc_diameter) << " m at "
+    << yaml_number(p.rpm) << " rpm\n# (Froude number w^2 R / g = " << yaml_number(froude)
+    << "), tube " << yaml_number(2.0 * r_tube) << " m, wall " << yaml_number(h) << " m, axis "
+    << yaml_number(p.axis_diameter) << " m; " << n << " grains fill " << yaml_number(p.fill)
+    << " of the annulus at packing " << yaml_number(p.packing) << ".\n"
     << "name: " << p.name << "\n"
-    << "materials:\n  - {preset: " << p.material << "}\n  - {preset: steel}\n"
+    << "materials:\n  - {preset: " << m << "}\n  - {preset: steel}\n"
     << "interactions:\n"
-    << "  - {materials: [" << p.material << ", " << p.material
-    << "], sliding_friction: " << num(f.mu_s_pp) << ", rolling_friction: " << num(f.mu_r_pp)
-    << "}\n"
-    << "  - {materials: [" << p.material << ", steel], sliding_friction: " << num(f.mu_s_pg)
-    << ", rolling_friction: " << num(f.mu_r_pg) << "}\n";
-  if (!p.clump.empty()) y << "clumps:\n  - {name: grain, preset: " << p.clump << "}\n";
+    << "  - {materials: [" << m << ", " << m << "], sliding_friction: " << yaml_number(f.mu_s_pp)
+    << ", rolling_friction: " << yaml_number(f.mu_r_pp) << "}\n"
+    << "  - {materials: [" << m << ", steel], sliding_friction: " << yaml_number(f.mu_s_pg)
+    << ", rolling_friction: " << yaml_number(f.mu_r_pg) << "}\n"
+    << p.grains.clumps_yaml();
   y << "time_step: {rayleigh_fraction: 0.15, impact_velocity: "
-    << num(omega * r_disc + std::sqrt(2.0 * kGravity * h)) << "}\n"
-    << "end_time: " << num(p.end_time) << "\n"
+    << yaml_number(omega * r_disc + std::sqrt(2.0 * kGravity * h)) << "}\n"
+    << "end_time: " << yaml_number(p.end_time) << "\n"
     << "factories:\n  - name: fill\n"
-    << "    region: {cylinder: {centre: [0, 0], radius: " << num(r_tube - 0.1 * r_grain)
-    << ", inner_radius: " << num(r_axis + 0.1 * r_grain) << ", z: [" << num(0.1 * r_grain) << ", "
-    << num(h) << "]}}\n"
-    << "    material: " << p.material << "\n";
-  if (!p.clump.empty())
-    y << "    clump: grain\n";
-  else
-    y << "    radius: " << num(p.sphere_radius) << "\n";
-  y << "    count: " << n << "\n    insert_every: 0.02\n    seed: " << p.seed << "\n"
-    << "outflows:\n  - {name: leak, beyond_plane: {point: [0, 0, " << num(-4.0 * r_grain)
+    << "    region: {cylinder: {centre: [0, 0], radius: " << yaml_number(r_tube - 0.1 * r_grain)
+    << ", inner_radius: " << yaml_number(r_axis + 0.1 * r_grain) << ", z: ["
+    << yaml_number(0.1 * r_grain) << ", " << yaml_number(h) << "]}}\n"
+    << p.grains.factory_yaml() << "    count: " << n
+    << "\n    insert_every: 0.02\n    seed: " << p.seed << "\n"
+    << "outflows:\n  - {name: leak, beyond_plane: {point: [0, 0, " << yaml_number(-4.0 * r_grain)
     << "], normal: [0, 0, -1]}}\n"
     << "walls:\n"
-    << "  - {kind: disc, name: disc, material: steel, radius: " << num(r_disc)
+    << "  - {kind: disc, name: disc, material: steel, radius: " << yaml_number(r_disc)
     << ", segments: " << p.segments << ",\n     " << spin << "}\n"
-    << "  - {kind: cylinder, name: tube, material: steel, radius: " << num(r_tube)
-    << ", height: " << num(h) << ", segments: " << p.segments << ", normals: inside}\n"
-    << "  - {kind: cylinder, name: axis, material: steel, radius: " << num(r_axis)
-    << ", height: " << num(h) << ", segments: " << std::max(8, p.segments / 4)
+    << "  - {kind: cylinder, name: tube, material: steel, radius: " << yaml_number(r_tube)
+    << ", height: " << yaml_number(h) << ", segments: " << p.segments << ", normals: inside}\n"
+    << "  - {kind: cylinder, name: axis, material: steel, radius: " << yaml_number(r_axis)
+    << ", height: " << yaml_number(h) << ", segments: " << std::max(8, p.segments / 4)
     << ", normals: outside";
   if (p.axis_rotates) y << ",\n     " << spin;
   y << "}\n"
-    << "outputs: {every: " << num(p.measure.every) << ", timeseries_every: " << num(p.measure.every)
-    << "}\n";
+    << "outputs: {every: " << yaml_number(p.measure.every)
+    << ", timeseries_every: " << yaml_number(p.measure.every) << "}\n";
   return y.str();
 }
 

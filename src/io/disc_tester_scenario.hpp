@@ -34,10 +34,20 @@ struct SurfaceMeasure {
 /// spheres of half its length or one of the clump presets, and the four friction
 /// coefficients (default the preset's Table 3 values).
 struct TesterGrains {
-  std::string material;               ///< bulk preset: coal, soybean or corn
+  std::string material = "soybean";   ///< bulk preset: coal, soybean or corn
   std::string clump;                  ///< clump preset of the grains ("" = spheres)
-  double sphere_radius = 0.0;         ///< m (spheres)
-  FrictionCoefficients coefficients;  ///< μs,pp, μr,pp, μs,pg, μr,pg
+  double sphere_radius = 0.0;         ///< m (spheres); default half the preset's length
+  FrictionCoefficients coefficients;  ///< μs,pp, μr,pp, μs,pg, μr,pg; default Table 3's
+
+  /// Volume of one grain [m³].
+  double volume() const;
+  /// The radius of the grain's smallest extent that decides rods, tolerances and clearances
+  /// [m]: the sphere radius, or half the clump's length.
+  double radius() const;
+  /// The case's `clumps` block for the grains ("" for spheres).
+  std::string clumps_yaml() const;
+  /// The grain lines of a factory (material, and clump or radius), indented 4.
+  std::string factory_yaml() const;
 };
 
 /// Reads the grains of a tester file. Throws InputError naming the file, line, key and value.
@@ -46,10 +56,7 @@ TesterGrains read_tester_grains(const YamlNode& root, const std::string& default
 /// Every parameter of the disc tester, with the defaults of docs/calibration.md. Lengths in m.
 struct DiscTesterParams {
   std::string name = "disc-tester";
-  std::string material = "soybean";   ///< bulk preset: coal, soybean or corn
-  std::string clump;                  ///< clump preset of the grains ("" = spheres)
-  double sphere_radius = 0.0;         ///< m (spheres); default half the preset's length
-  FrictionCoefficients coefficients;  ///< default: the preset's Table 3 values
+  TesterGrains grains;
   double scale = 0.4;          ///< geometric scale of the paper's rig (1 = the paper's sizes)
   double disc_diameter = 0.0;  ///< D1, paper 0.190 m × scale
   double gap = 0.0004;         ///< tube–disc gap d, paper 0.4 mm (not scaled: grain-sized)
@@ -71,10 +78,6 @@ DiscTesterParams read_disc_tester(const YamlNode& root);
 
 /// The number of grains of the fill: fill × annular volume × packing / grain volume.
 std::uint64_t disc_tester_grain_count(const DiscTesterParams& p);
-
-/// The radius of the grains' smallest extent that decides rods and tolerances [m]: the sphere
-/// radius, or half the clump's length.
-double disc_tester_grain_radius(const DiscTesterParams& p);
 
 /// The plain case text of the rig (docs/case-format.md), with its derived sizes commented.
 std::string disc_tester_case_text(const DiscTesterParams& p, const std::string& source);

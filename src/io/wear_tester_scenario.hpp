@@ -15,25 +15,22 @@ namespace chutewear {
 /// Every parameter of the wear tester, with the defaults of docs/calibration.md. Lengths in m.
 struct WearTesterParams {
   std::string name = "wear-tester";
-  std::string material = "soybean";   ///< bulk preset: coal, soybean or corn
-  std::string clump;                  ///< clump preset of the grains ("" = spheres)
-  double sphere_radius = 0.0;         ///< m (spheres); default half the preset's length
-  FrictionCoefficients coefficients;  ///< default: the preset's Table 3 values
-  double archard_reference = 0.0;     ///< W of the run [1/Pa]; default the preset's Table 4 W
-  double disc_diameter = 0.150;       ///< paper 150 mm
-  double disc_thickness = 0.005;      ///< not in the paper
-  double spacing = 0.080;             ///< between discs, paper 80 mm: the slice simulated
-  double gap = 0.003;                 ///< disc rim to tank, paper 3 mm
-  double shaft_diameter = 0.030;      ///< not in the paper
-  double shaft_length = 0.500;        ///< paper 500 mm (for the disc count it stands for)
-  double bed_depth = 0.040;           ///< grains above the tank's bottom; not in the paper
-  double packing = 0.6;               ///< solids fraction of the settled bed
-  double rpm = 2000.0;                ///< paper 2000 rpm
-  int segments = 48;                  ///< polygon sides of the disc, rim, shaft and tank
-  int radial_segments = 15;           ///< rings of the disc faces (the wear map's resolution)
-  std::uint64_t seed = 1;             ///< of the fill
-  double end_time = 0.6;              ///< s
-  double steady_from = 0.3;           ///< s: the wear rate is measured from here to the end
+  TesterGrains grains;
+  double archard_reference = 0.0;  ///< W of the run [1/Pa]; default the preset's Table 4 W
+  double disc_diameter = 0.150;    ///< paper 150 mm
+  double disc_thickness = 0.005;   ///< not in the paper
+  double spacing = 0.080;          ///< between discs, paper 80 mm: the slice simulated
+  double gap = 0.003;              ///< disc rim to tank, paper 3 mm
+  double shaft_diameter = 0.030;   ///< not in the paper
+  double shaft_length = 0.500;     ///< paper 500 mm (for the disc count it stands for)
+  double bed_depth = 0.040;        ///< grains above the tank's bottom; not in the paper
+  double packing = 0.6;            ///< solids fraction of the settled bed
+  double rpm = 2000.0;             ///< paper 2000 rpm
+  int segments = 48;               ///< polygon sides of the disc, rim, shaft and tank
+  int radial_segments = 15;        ///< rings of the disc faces (the wear map's resolution)
+  std::uint64_t seed = 1;          ///< of the fill
+  double end_time = 0.6;           ///< s
+  double steady_from = 0.3;        ///< s: the wear rate is measured from here to the end
 };
 
 /// The mesh names of the disc's two faces and its rim in the generated case.
