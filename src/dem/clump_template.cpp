@@ -251,4 +251,27 @@ ClumpTemplate make_clump_template(std::string name, std::span<const SubSphere> s
   return t;
 }
 
+ClumpTemplate scaled_clump_template(const ClumpTemplate& tmpl, double factor) {
+  if (!std::isfinite(factor) || !(factor > 0.0)) {
+    std::ostringstream s;
+    s << "clump template '" << tmpl.name << "': scale " << factor << " must be finite and > 0";
+    throw InputError(s.str());
+  }
+  // A similarity x → s x maps every sub-sphere (centre and radius) to its image, so the union
+  // maps to its image: ∫ dV gains s³, ∫ r rᵀ dV gains s⁵, and the principal axes stay.
+  ClumpTemplate t = tmpl;
+  for (SubSphere& b : t.spheres) {
+    b.centre *= factor;
+    b.radius *= factor;
+  }
+  t.volume *= factor * factor * factor;
+  t.principal_moments *= factor * factor * factor * factor * factor;
+  t.centre_of_mass_input *= factor;
+  t.equivalent_diameter *= factor;
+  t.bounding_radius *= factor;
+  t.max_length *= factor;
+  t.min_sub_radius *= factor;
+  return t;
+}
+
 }  // namespace chutewear

@@ -85,4 +85,10 @@ struct ClumpTemplate {
 ClumpTemplate make_clump_template(std::string name, std::span<const SubSphere> spheres,
                                   const InertiaOptions& options = {});
 
+/// The template enlarged uniformly by `factor` about its centre of mass: sub-sphere centres,
+/// radii and every length × factor, volume × factor³, principal moments × factor⁵ (so mass
+/// ∝ s³ and inertia ∝ s⁵ at one density), principal frame and name unchanged. Exact: no
+/// quadrature is redone. Throws InputError naming the template for a factor not finite and > 0.
+ClumpTemplate scaled_clump_template(const ClumpTemplate& tmpl, double factor);
+
 }  // namespace chutewear

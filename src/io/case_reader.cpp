@@ -219,8 +219,7 @@ std::string trimmed(const std::string& cell) {
 // Spheres from a CSV file whose header names at least x, y, z and radius (any order, other
 // columns ignored; blank lines and lines starting with '#' skipped); the file is `file_node`'s
 // value, relative to the case file. Errors name the file, the line and the cell.
-std::vector<CsvSphere> read_sphere_csv(const YamlNode& file_node, const std::string& case_file,
-                                       double scale) {
+std::vector<CsvSphere> read_sphere_csv(const YamlNode& file_node, const std::string& case_file) {
   const std::filesystem::path rel = file_node.text();
   const std::filesystem::path path =
       rel.is_absolute() ? rel : std::filesystem::path(case_file).parent_path() / rel;
@@ -269,7 +268,7 @@ std::vector<CsvSphere> read_sphere_csv(const YamlNode& file_node, const std::str
         file_node.fail(where + "'" + cell + "' is not a number (column " + name + ")");
       return v;
     };
-    const CsvSphere s{scale * Vec3{value("x"), value("y"), value("z")}, scale * value("radius")};
+    const CsvSphere s{Vec3{value("x"), value("y"), value("z")}, value("radius")};
     if (!(s.radius > 0.0)) file_node.fail(where + "radius must be > 0");
     out.push_back(s);
   }
@@ -280,7 +279,7 @@ std::vector<CsvSphere> read_sphere_csv(const YamlNode& file_node, const std::str
 std::vector<ParticleSpec> read_csv_fill(const YamlNode& f, const std::string& case_file,
                                         MaterialId material) {
   std::vector<ParticleSpec> out;
-  for (const CsvSphere& c : read_sphere_csv(f["file"], case_file, 1.0)) {
+  for (const CsvSphere& c : read_sphere_csv(f["file"], case_file)) {
     ParticleSpec s;
     s.position = c.centre;
     s.radius = c.radius;
@@ -291,8 +290,9 @@ std::vector<ParticleSpec> read_csv_fill(const YamlNode& f, const std::string& ca
 }
 
 // `clumps`: multi-sphere templates, given as spheres [x, y, z, r] (m, any frame), as a CSV
-// template file of spheres (with a unit scale) or as the shape of a bulk-material preset; stored
-// in their principal frame (PHYSICS.md A8).
+// template file of spheres or as the shape of a bulk-material preset, each optionally enlarged
+// by `scale` (for a file also its unit: metres per file unit); stored in their principal frame
+// (PHYSICS.md A8).
 void read_clumps(const YamlNode& root, Case& c) {
   const auto list = root.find("clumps");
   if (!list) return;
@@ -309,20 +309,19 @@ void read_clumps(const YamlNode& root, Case& c) {
     }
     if (int(t.has("spheres")) + int(t.has("file")) + int(t.has("preset")) != 1)
       t.fail("give exactly one of spheres, file and preset");
-    if (t.has("scale") && !t.has("file")) t["scale"].check(false, "scale goes with file");
+    const double scale = t.has("scale") ? t["scale"].positive() : 1.0;
     try {
+      ClumpTemplate tmpl;
       if (const auto p = t.find("preset")) {
         const auto preset = find_bulk_material_preset(p->text());
         if (!preset) p->check(false, "no bulk preset of that name (coal, soybean, corn)");
-        ClumpTemplate tmpl = preset_clump_template(*preset, options);
+        tmpl = preset_clump_template(*preset, options);
         tmpl.name = name;
-        c.world.clump_templates.push_back(std::move(tmpl));
       } else if (const auto file = t.find("file")) {
-        const double scale = t.has("scale") ? t["scale"].positive() : 1.0;
         std::vector<SubSphere> spheres;
-        for (const CsvSphere& s : read_sphere_csv(*file, c.file, scale))
+        for (const CsvSphere& s : read_sphere_csv(*file, c.file))
           spheres.push_back({s.centre, s.radius});
-        c.world.clump_templates.push_back(make_clump_template(name, spheres, options));
+        tmpl = make_clump_template(name, spheres, options);
       } else {
         std::vector<SubSphere> spheres;
         for (const YamlNode& s : t["spheres"].elements()) {
@@ -330,8 +329,12 @@ void read_clumps(const YamlNode& root, Case& c) {
           s.check(v.size() == 4, "expected [x, y, z, radius]");
           spheres.push_back({{v[0].number(), v[1].number(), v[2].number()}, v[3].positive()});
         }
-        c.world.clump_templates.push_back(make_clump_template(name, spheres, options));
+        tmpl = make_clump_template(name, spheres, options);
       }
+      // The integration is done at the given size and the result scaled exactly (mass ∝ s³,
+      // inertia ∝ s⁵), so a scaled template is the unscaled one enlarged, to round-off.
+      c.world.clump_templates.push_back(scale == 1.0 ? std::move(tmpl)
+                                                     : scaled_clump_template(tmpl, scale));
     } catch (const InputError& e) {
       const std::string what = e.what();
       if (what.rfind(t.file() + ":", 0) == 0) throw;
@@ -340,6 +343,7 @@ void read_clumps(const YamlNode& root, Case& c) {
     const ClumpTemplate& k = c.world.clump_templates.back();
     c.echo["clumps"].push_back({{"name", k.name},
                                 {"spheres", k.spheres.size()},
+                                {"scale", scale},
                                 {"volume", with_unit(k.volume, "m^3")},
                                 {"equivalent_diameter", with_unit(k.equivalent_diameter, "m")},
                                 {"bounding_radius", with_unit(k.bounding_radius, "m")}});

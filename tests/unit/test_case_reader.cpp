@@ -261,8 +261,8 @@ TEST_F(ClumpTemplateFile, BadFilesNameTheFileLineAndCell) {
                 .find("clumps[1]: give exactly one of spheres, file and preset"),
             std::string::npos);
   EXPECT_NE(error("x,y,z,radius\n0,0,0,1\n",
-                  replace(kClumpCase, "spheres: [[-0.002", "scale: 2, spheres: [[-0.002"))
-                .find("clumps[0].scale: scale goes with file"),
+                  replace(kClumpCase, "spheres: [[-0.002", "scale: 0, spheres: [[-0.002"))
+                .find("clumps[0].scale: must be > 0"),
             std::string::npos);
 }
 
