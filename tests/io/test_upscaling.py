@@ -1,0 +1,111 @@
+# SPDX-License-Identifier: MIT
+"""Particle upscaling (coarse graining), the short version of tools/upscaling/upscaling_check.py
+(docs/validation.md, "Particle upscaling"): the chute slice of cases/upscaling-slice/case.yaml
+with spheres of r = 3 mm (s = 1) and 6 mm (s = 2), 0.9 s of flow, window 0.45-0.9 s, one seed.
+What carries over between the two (mean pressures, the stream's speed, mass flow and mass per
+area), what scales by a known law (impacts ∝ s^-3, contacts ∝ s^-2, the one-step peak pressure
+grows) and the documented rise of the wear and energy rates with s."""
+import os
+import sys
+import tempfile
+import unittest
+
+from test_cli import ROOT, run
+
+sys.path.insert(0, os.path.join(ROOT, "tools", "upscaling"))
+from scaled_case import TemplateError, scaled_case_text  # noqa: E402
+from upscaling_check import TEMPLATE, measure_kw  # noqa: E402
+from slice_metrics import measure  # noqa: E402
+
+END, WINDOW = 0.9, (0.45, 0.9)
+
+# Tolerances on s = 2 against s = 1, from this window measured on the runs of seeds 1-3 of
+# tools/upscaling/upscaling_check.py (the first 0.9 s of those runs are this test's runs): the
+# largest |ratio - 1| over the seeds, doubled (a chaotic flow; another CPU or summation order
+# is another realisation), and at least 3 % (the s = 2 run has only ~900 lumps in the slice).
+# Largest measured: pressures 1.1 %, 0.7 %; speed 1.3 %; section flow 1.5 %; mass per area
+# 2.8 %; removed mass rate 1.7 %.
+INVARIANT = {  # key: tolerance on |ratio - 1|
+    "plate_pressure": 0.03,
+    "zone_pressure": 0.03,
+    "section_speed": 0.03,
+    "section_mass_flow": 0.03,
+    "section_holdup": 0.06,
+    "removed_mass_rate": 0.04,
+}
+
+
+class Upscaling(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.m = {}
+        with open(TEMPLATE) as f:
+            template = f.read()
+        for s in (1, 2):
+            case = os.path.join(cls.tmp.name, "s%d.yaml" % s)
+            with open(case, "w") as f:
+                f.write(scaled_case_text(template, s, end_time=END))
+            out = os.path.join(cls.tmp.name, "s%d" % s)
+            r = run("run", case, "--out", out, "--quiet", "--threads", "1", timeout=600)
+            if r.returncode != 0:
+                raise AssertionError(r.stderr)
+            cls.m[s] = measure(out, WINDOW, **measure_kw())
+
+    def ratio(self, key):
+        return self.m[2][key] / self.m[1][key]
+
+    def test_mean_loads_and_stream_carry_over(self):
+        for key, tol in INVARIANT.items():
+            with self.subTest(key=key):
+                self.assertAlmostEqual(self.ratio(key), 1.0, delta=tol)
+
+    def test_counts_follow_the_particle_number(self):
+        # Impacts per area and time ∝ s^-3 (lumps per second); contacts ∝ s^-2 (lumps per
+        # area of the bed's base). Measured over seeds 1-3: 0.114-0.121 and 0.275-0.292 at
+        # s = 2 (1/8, 1/4 expected); 30 % covers that with room for other realisations.
+        self.assertAlmostEqual(self.ratio("plate_impact_rate") / 2.0 ** -3, 1.0, delta=0.3)
+        self.assertAlmostEqual(self.ratio("mesh_contacts") / 2.0 ** -2, 1.0, delta=0.3)
+
+    def test_peak_pressure_is_not_invariant(self):
+        # The force of one contact ∝ s² on a triangle of fixed area; summed over the few
+        # contacts of one step the peak grows between s and s² (measured × 1.96-3.73 over
+        # seeds 1-3 at s = 2: the maximum of one run is itself a noisy figure).
+        self.assertGreater(self.ratio("peak_pressure"), 1.5)
+        self.assertLess(self.ratio("peak_pressure"), 6.0)
+
+    def test_wear_and_energy_rates_rise_with_s_as_documented(self):
+        # Not invariant (docs/validation.md): the spheres roll, so the slip at the plate comes
+        # from the particle-scale agitation (∝ γ̇ d ∝ s). Measured at s = 2 over seeds 1-3
+        # (this window): wear rate × 1.19-1.29, tangential × 1.16-1.27, normal × 1.72-1.78.
+        # A change that moves them out of these bands changes the table in the docs.
+        for key, low, high in (("plate_wear_rate", 1.1, 1.45),
+                               ("plate_tangential_power", 1.1, 1.4),
+                               ("plate_normal_power", 1.4, 2.0)):
+            with self.subTest(key=key):
+                self.assertGreater(self.ratio(key), low)
+                self.assertLess(self.ratio(key), high)
+
+
+class ScaledCaseInput(unittest.TestCase):
+    def test_radius_only_is_scaled(self):
+        with open(TEMPLATE) as f:
+            template = f.read()
+        text = scaled_case_text(template, 3, end_time=0.2, seed=7)
+        changed = [(a, b) for a, b in zip(template.splitlines(), text.splitlines()) if a != b]
+        self.assertEqual(len(changed), 3, changed)  # radius, end_time, seed
+        self.assertIn("radius: 0.009", text)
+
+    def test_bad_templates_are_refused(self):
+        with open(TEMPLATE) as f:
+            template = f.read()
+        with self.assertRaisesRegex(TemplateError, "must be >= 1"):
+            scaled_case_text(template, 0.5)
+        fixed = template.replace("time_step: {rayleigh_fraction: 0.15}",
+                                 "time_step: {value: 5.0e-5}")
+        with self.assertRaisesRegex(TemplateError, "rayleigh_fraction"):
+            scaled_case_text(fixed, 2)
+
+
+if __name__ == "__main__":
+    unittest.main()
