@@ -2,5 +2,6 @@
 target_sources(chutewear PRIVATE material.cpp particles.cpp neighbor_list.cpp time_step.cpp
                                  solver.cpp timed_blocks.cpp fill.cpp overlap_check.cpp mesh_wall.cpp
                                  mesh_candidates.cpp)
-target_sources(chutewear PRIVATE insertion_region.cpp size_distribution.cpp factory.cpp outflow.cpp)
+target_sources(chutewear PRIVATE insertion_region.cpp size_distribution.cpp size_classes.cpp factory.cpp
+                                 outflow.cpp)
 target_sources(chutewear PRIVATE clump_template.cpp rigid_body.cpp material_presets.cpp bodies.cpp)

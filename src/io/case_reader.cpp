@@ -670,7 +670,12 @@ Case parse(const YamlNode& root, const std::string& file) {
 double smallest_contact_radius(const Case& c, std::size_t k) {
   const SizeDistribution& sizes = c.factories[k].sizes;
   if (!c.factory_clumps[k]) return min_radius(sizes);
-  return c.world.clump_templates[std::get<ConstantSize>(sizes).template_index].min_sub_radius;
+  const auto sub = [&c](std::uint32_t t) { return c.world.clump_templates[t].min_sub_radius; };
+  if (const auto* one = std::get_if<ConstantSize>(&sizes)) return sub(one->template_index);
+  double r = std::numeric_limits<double>::infinity();
+  for (const SizeClass& cls : std::get<DiscreteSizes>(sizes).classes)
+    r = std::min(r, sub(cls.template_index));
+  return r;
 }
 
 Case read_case(const std::string& path) {

@@ -5,6 +5,8 @@
 #include <limits>
 
 #include "core/error.hpp"
+#include "dem/size_classes.hpp"
+#include "io/json_units.hpp"
 
 namespace chutewear {
 namespace {
@@ -43,12 +45,72 @@ InsertionRegion read_region(const YamlNode& n) {
   return r;
 }
 
-SizeDistribution read_sizes(const YamlNode& f) {
+std::vector<double> read_numbers(const YamlNode& n) {
+  std::vector<double> v;
+  for (const YamlNode& e : n.elements()) v.push_back(e.number());
+  return v;
+}
+
+// `size.sieve` or `size.rosin_rammler` as size classes with mass fractions (docs/factories.md);
+// the distribution's own checks are reported at its key with the offending value.
+std::vector<SizeClassShare> read_graded(const YamlNode& s, json& echo) {
+  if (s.has("sieve") == s.has("rosin_rammler"))
+    s.fail("give exactly one of sieve and rosin_rammler");
+  if (const auto n = s.find("sieve")) {
+    n->allow_only({"aperture", "passing", "retained"});
+    SieveTable t{read_numbers((*n)["aperture"]), {}, {}};
+    if (const auto p = n->find("passing")) t.passing = read_numbers(*p);
+    if (const auto r = n->find("retained")) t.retained = read_numbers(*r);
+    try {
+      return sieve_classes(t);
+    } catch (const InputError& e) {
+      n->fail(e.what());
+    }
+  }
+  const YamlNode n = s["rosin_rammler"];
+  n.allow_only({"d63", "d50", "n", "classes", "d_min", "d_max"});
+  if (n.has("d63") == n.has("d50")) n.fail("give exactly one of d63 and d50");
+  RosinRammler rr;
+  rr.uniformity = n["n"].positive();
+  rr.characteristic_size =
+      n.has("d63") ? n["d63"].positive()
+                   : rosin_rammler_characteristic_from_d50(n["d50"].positive(), rr.uniformity);
+  // Without bounds the law is truncated at its 1 % and 99 % passing sizes.
+  rr.d_min = n.has("d_min") ? n["d_min"].non_negative() : rosin_rammler_size(rr, 0.01);
+  rr.d_max = n.has("d_max") ? n["d_max"].positive() : rosin_rammler_size(rr, 0.99);
+  if (const auto k = n.find("classes")) rr.classes = k->count_in(1, 1000);
+  echo["rosin_rammler"] = {{"d63", with_unit(rr.characteristic_size, "m")},
+                           {"n", rr.uniformity},
+                           {"d_min", with_unit(rr.d_min, "m")},
+                           {"d_max", with_unit(rr.d_max, "m")},
+                           {"mass_outside", 1.0 - rosin_rammler_passing(rr, rr.d_max) +
+                                                rosin_rammler_passing(rr, rr.d_min)}};
+  try {
+    return rosin_rammler_classes(rr);
+  } catch (const InputError& e) {
+    n.fail(e.what());
+  }
+}
+
+SizeDistribution read_sizes(const YamlNode& f, json& echo) {
   if (f.has("radius") == f.has("size")) f.fail("give exactly one of radius and size");
   if (const auto r = f.find("radius")) return ConstantSize{r->positive()};
   const YamlNode s = f["size"];
-  s.allow_only({"uniform", "classes", "basis"});
-  if (s.has("uniform") == s.has("classes")) s.fail("give exactly one of uniform and classes");
+  s.allow_only({"uniform", "classes", "basis", "sieve", "rosin_rammler"});
+  if (s.has("sieve") || s.has("rosin_rammler")) {
+    if (s.has("uniform") || s.has("classes") || s.has("basis"))
+      s.fail("give one of uniform, classes, sieve and rosin_rammler");
+    // Spheres: the size is the diameter.
+    DiscreteSizes d;
+    for (const SizeClassShare& k : read_graded(s, echo)) {
+      d.classes.push_back({0.5 * k.size, k.mass_fraction});
+      echo["size_classes"].push_back(
+          {{"diameter", with_unit(k.size, "m")}, {"mass_fraction", k.mass_fraction}});
+    }
+    return d;
+  }
+  if (s.has("uniform") == s.has("classes"))
+    s.fail("give exactly one of uniform, classes, sieve and rosin_rammler");
   if (const auto u = s.find("uniform")) {
     if (s.has("basis")) s["basis"].check(false, "basis applies to classes only");
     const auto [lo, hi] = read_range(*u);
@@ -68,6 +130,46 @@ SizeDistribution read_sizes(const YamlNode& f) {
   return d;
 }
 
+// A clump factory: the template as it is, or with `size` a sieve table or Rosin–Rammler law
+// whose every class is the template scaled to the class's size (appended to `templates`).
+SizeDistribution read_clump_sizes(const YamlNode& f, const std::string& factory, double density,
+                                  std::vector<ClumpTemplate>& templates, json& echo) {
+  if (f.has("radius")) f.fail("give one of radius and clump (size scales the clump)");
+  const YamlNode k = f["clump"];
+  const std::string name = k.text();
+  const auto t = std::find_if(templates.begin(), templates.end(),
+                              [&](const ClumpTemplate& c) { return c.name == name; });
+  if (t == templates.end()) k.check(false, "no clump template of that name (see clumps)");
+  const auto index = static_cast<std::uint32_t>(t - templates.begin());
+  if (!f.has("size")) return ConstantSize{t->bounding_radius, t->mass(density), index};
+  const YamlNode s = f["size"];
+  s.allow_only({"sieve", "rosin_rammler", "measure"});
+  // A lump's size is its volume-equivalent diameter, or with `measure: length` its largest
+  // extent (the presets' convention: the paper's 6 mm coal is 6 mm long).
+  std::string measure = "equivalent_diameter";
+  if (const auto m = s.find("measure")) {
+    measure = m->text();
+    m->check(measure == "equivalent_diameter" || measure == "length",
+             "must be equivalent_diameter or length");
+  }
+  const ClumpTemplate base = *t;  // templates grows below
+  const double reference = measure == "length" ? base.max_length : base.equivalent_diameter;
+  DiscreteSizes d;
+  for (const SizeClassShare& c : read_graded(s, echo)) {
+    ClumpTemplate lump = scaled_clump_template(base, c.size / reference);
+    lump.name = factory + "/" + name + "/" + std::to_string(d.classes.size());
+    d.classes.push_back({lump.bounding_radius, c.mass_fraction, lump.mass(density),
+                         static_cast<std::uint32_t>(templates.size())});
+    echo["size_classes"].push_back({{"template", lump.name},
+                                    {measure, with_unit(c.size, "m")},
+                                    {"scale", c.size / reference},
+                                    {"mass_fraction", c.mass_fraction},
+                                    {"mass", with_unit(lump.mass(density), "kg")}});
+    templates.push_back(std::move(lump));
+  }
+  return d;
+}
+
 }  // namespace
 
 Box read_box(const YamlNode& n) {
@@ -78,7 +180,7 @@ Box read_box(const YamlNode& n) {
 }
 
 std::vector<FactorySpec> read_factories(const YamlNode& list, const MaterialTable& materials,
-                                        const std::vector<ClumpTemplate>& templates,
+                                        std::vector<ClumpTemplate>& templates,
                                         std::vector<char>& is_clump, json& echo) {
   std::vector<FactorySpec> out;
   for (const YamlNode& f : list.elements()) {
@@ -97,17 +199,9 @@ std::vector<FactorySpec> read_factories(const YamlNode& list, const MaterialTabl
     s.material = *id;
     s.density = materials[*id].density;
     is_clump.push_back(f.has("clump"));
-    if (const auto k = f.find("clump")) {
-      if (f.has("radius") || f.has("size")) f.fail("give one of radius, size and clump");
-      const std::string name = k->text();
-      const auto t = std::find_if(templates.begin(), templates.end(),
-                                  [&](const ClumpTemplate& c) { return c.name == name; });
-      if (t == templates.end()) k->check(false, "no clump template of that name (see clumps)");
-      s.sizes = ConstantSize{t->bounding_radius, t->mass(s.density),
-                             static_cast<std::uint32_t>(t - templates.begin())};
-    } else {
-      s.sizes = read_sizes(f);
-    }
+    json sizes_echo = json::object();
+    s.sizes = f.has("clump") ? read_clump_sizes(f, s.name, s.density, templates, sizes_echo)
+                             : read_sizes(f, sizes_echo);
     if (!f.has("mass_rate") && !f.has("count")) f.fail("give mass_rate [kg/s], count, or both");
     if (const auto q = f.find("mass_rate")) s.mass_rate = q->positive();
     if (const auto n = f.find("count")) {
@@ -142,6 +236,7 @@ std::vector<FactorySpec> read_factories(const YamlNode& list, const MaterialTabl
                     {"count", s.count.value_or(0)},
                     {"start_s", s.start_time},
                     {"insert_every_s", s.insert_every}});
+    if (!sizes_echo.empty()) echo.back()["size"] = sizes_echo;
     out.push_back(std::move(s));
   }
   return out;

@@ -22,9 +22,11 @@ namespace chutewear {
 Box read_box(const YamlNode& n);
 
 /// A factory with `clump: NAME` inserts clumps of that template (is_clump[k] set): its
-/// bounding sphere is placed, and the clump's mass counts.
+/// bounding sphere is placed, and the clump's mass counts. With a `size` (sieve table or
+/// Rosin–Rammler) every size class is the template scaled to the class's size, appended to
+/// `templates` as "FACTORY/NAME/K" (K the class, from 0).
 std::vector<FactorySpec> read_factories(const YamlNode& list, const MaterialTable& materials,
-                                        const std::vector<ClumpTemplate>& templates,
+                                        std::vector<ClumpTemplate>& templates,
                                         std::vector<char>& is_clump, nlohmann::json& echo);
 
 /// Reads every entry of `outflows`; `check_interval` [s] becomes the smallest `check_every`

@@ -101,6 +101,82 @@ class BadFactoryInput(unittest.TestCase):
                        "factories[0].material: no material of that name, got 'sand'")
 
 
+class BadSizeDistribution(unittest.TestCase):
+    """A coal-clump factory with a sieve table or a Rosin-Rammler law: each bad table or law is
+    exit code 2 with file, line, key and value, for `run` and `check`, and nothing written."""
+
+    CASE = """name: graded
+materials:
+  - {preset: coal}
+  - {preset: steel}
+clumps:
+  - {name: lump, preset: coal}
+time_step: {rayleigh_fraction: 0.2}
+end_time: 0.01
+factories:
+  - name: feed
+    region: {box: {min: [0, 0, 0.1], max: [0.2, 0.2, 0.2]}}
+    material: coal
+    clump: lump
+    mass_rate: 1
+    size: {sieve: {aperture: [0.004, 0.008, 0.016], passing: [0, 0.4, 1]}}
+walls:
+  - {kind: plane, material: steel, point: [0, 0, 0], normal: [0, 0, 1]}
+outputs: {vtk: false}
+"""
+    SIEVE = "size: {sieve: {aperture: [0.004, 0.008, 0.016], passing: [0, 0.4, 1]}}"
+
+    def check_bad(self, size, expected):
+        self.assertIn(self.SIEVE, self.CASE)
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "graded.yaml")
+            with open(path, "w") as f:
+                f.write(self.CASE.replace(self.SIEVE, size))
+            out = os.path.join(d, "out")
+            for args in (("run", path, "--out", out, "--quiet"), ("check", path)):
+                r = run(*args)
+                self.assertEqual(r.returncode, 2, r.stderr)
+                self.assertIn(expected.replace("FILE", path), r.stderr)
+                self.assertFalse(os.path.exists(out), "bad input must not create the output")
+
+    def test_the_good_table_runs(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "graded.yaml")
+            with open(path, "w") as f:
+                f.write(self.CASE)
+            out = os.path.join(d, "out")
+            r = run("run", path, "--out", out, "--quiet")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(os.path.join(out, "summary.json")) as f:
+                s = json.load(f)
+            classes = s["inputs"]["factories"][0]["size"]["size_classes"]
+            self.assertEqual([c["template"] for c in classes], ["feed/lump/0", "feed/lump/1"])
+            self.assertEqual([c["mass_fraction"] for c in classes], [0.4, 0.6])
+
+    def test_empty_table(self):
+        self.check_bad("size: {sieve: {aperture: [], passing: []}}",
+                       "FILE:15: factories[0].size.sieve: the sieve table is empty")
+
+    def test_apertures_not_increasing(self):
+        self.check_bad("size: {sieve: {aperture: [0.004, 0.016, 0.008], passing: [0, 0.4, 1]}}",
+                       "FILE:15: factories[0].size.sieve: sieve aperture[2] = 0.008 m is not "
+                       "above aperture[1] = 0.016 m")
+
+    def test_passing_decreasing(self):
+        self.check_bad("size: {sieve: {aperture: [0.004, 0.008, 0.016, 0.032], "
+                       "passing: [0, 0.6, 0.4, 1]}}",
+                       "FILE:15: factories[0].size.sieve: sieve passing[2] = 0.4 is below "
+                       "passing[1] = 0.6")
+
+    def test_uniformity_not_positive(self):
+        self.check_bad("size: {rosin_rammler: {d50: 0.01, n: 0}}",
+                       "FILE:15: factories[0].size.rosin_rammler.n: must be > 0, got '0'")
+
+    def test_size_not_positive(self):
+        self.check_bad("size: {rosin_rammler: {d63: -0.01, n: 1.5}}",
+                       "FILE:15: factories[0].size.rosin_rammler.d63: must be > 0, got '-0.01'")
+
+
 class Shortfall(unittest.TestCase):
     """A factory asked for more than its region can take says so, with the achieved rate, on
     stderr and in summary.json, and the run still completes."""
