@@ -13,6 +13,7 @@ namespace chutewear::app {
 int run_fem_command(const std::string& case_path, const std::string& out_dir, bool quiet) {
   try {
     const fem::FemCase c = fem::read_fem_case(case_path);
+    for (const std::string& w : c.warnings) std::cerr << "warning: " << w << '\n';
     const fem::FemResult r = fem::solve_fem_case(c);
     const std::string dir = out_dir.empty() ? "results/" + c.name : out_dir;
     fem::write_fem_outputs(dir, c, r);

@@ -4,6 +4,8 @@
 //   fem_bench convergence                      alpha table against Kirchhoff (PHYSICS.md C7)
 //   fem_bench ccx NX NY NZ FILE.inp            the same plate as a CalculiX deck (C3D20)
 //   fem_bench case CASE.yaml OUT               the whole `chutewear fem` command, wall time
+//   fem_bench span N [quarter] [NZ]            the 1000 x 400 mm plates of issue 20, N elements
+//                                              across the 400 mm span (docs/validation-fem.md)
 // The plate is 1.5 m x 1.0 m x 10 mm steel (E = 206 GPa, nu = 0.3) under 1 kPa on the top face.
 #include "app/fem_command.hpp"
 #include "fem/constraints.hpp"
@@ -11,6 +13,7 @@
 #include "fem/plate_mesh.hpp"
 #include "fem/recovery.hpp"
 #include "fem/solver.hpp"
+#include "fem/surface_loads.hpp"
 
 #include <sys/resource.h>
 
@@ -161,6 +164,63 @@ int write_ccx(int nx, int ny, int nz, const std::string& path) {
   return 0;
 }
 
+// Issue 20's plates: 1000 x 400 x 10 mm steel, N hex20 elements across the 400 mm span (square
+// elements), NZ through the thickness. "uniform": four edges clamped, 1 kPa on the top face.
+// "patch": the long edges (y = 0, y = 0.4) clamped, the short ends free, 1 kN spread uniformly
+// over a central 100 x 100 mm patch. A quarter model (x <= 0.5, y <= 0.2, symmetry planes
+// u_x = 0 at x = 0.5 and u_y = 0 at y = 0.2) gives the fine references. Prints the centre
+// deflection of the mid-plane and the centre stresses sigma_xx, sigma_yy at the bottom face.
+int span(int n, bool quarter, int nz) {
+  const double length = 1.0, width = 0.4;
+  const double lx = quarter ? length / 2 : length, ly = quarter ? width / 2 : width;
+  const int ny = quarter ? n / 2 : n, nx = static_cast<int>(std::lround(ny * lx / ly));
+  const fem::Mesh mesh = plate(lx, ly, nx, ny, nz, fem::ElementType::Hex20);
+  const std::vector<fem::ElasticMaterial> materials = {kSteel};
+  for (bool patch : {false, true}) {
+    fem::Constraints bc;
+    bc.fix(mesh.node_sets.at("y_min"));
+    if (!quarter) bc.fix(mesh.node_sets.at("y_max"));
+    if (!patch) {
+      bc.fix(mesh.node_sets.at("x_min"));
+      if (!quarter) bc.fix(mesh.node_sets.at("x_max"));
+    }
+    if (quarter) {
+      bc.fix(mesh.node_sets.at("x_max"), {true, false, false});
+      bc.fix(mesh.node_sets.at("y_max"), {false, true, false});
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    fem::StaticSolver solver(mesh, materials, bc);
+    Eigen::VectorXd f = Eigen::VectorXd::Zero(3 * static_cast<Eigen::Index>(mesh.nodes.size()));
+    if (patch) {
+      // The patch [0.45, 0.55] x [0.15, 0.25] (its quarter in the quarter model) as two
+      // triangles on the top face, 1 kN in all.
+      const double x0 = 0.45, y0 = 0.15, x1 = quarter ? 0.5 : 0.55, y1 = quarter ? 0.2 : 0.25;
+      const double total = quarter ? 250.0 : 1000.0;
+      fem::SurfaceTriangleLoads loads;
+      const Eigen::Vector3d a(x0, y0, kThickness), b(x1, y0, kThickness), c(x1, y1, kThickness),
+          d(x0, y1, kThickness);
+      loads.triangles = {{a, b, c}, {a, c, d}};
+      loads.force = {Eigen::Vector3d(0, 0, -total / 2), Eigen::Vector3d(0, 0, -total / 2)};
+      fem::add_triangle_loads(mesh, mesh.face_sets.at("top"), loads, f);
+    } else {
+      f = pressure_load(mesh);
+    }
+    const Eigen::VectorXd u = solver.solve(f);
+    const fem::NodalFields fields = fem::recover_fields(mesh, materials, u);
+    const double w = -u(3 * fem::nearest_node(mesh, Eigen::Vector3d(0.5, 0.2, kThickness / 2)) + 2);
+    const fem::Voigt& s =
+        fields.stress[static_cast<size_t>(fem::nearest_node(mesh, Eigen::Vector3d(0.5, 0.2, 0.0)))];
+    std::printf(
+        "%s %s N %d NZ %d | elements %d x %d | dofs %d | w %.7e m | sxx %.7e Pa | syy "
+        "%.7e Pa | %.1f s\n",
+        patch ? "patch  " : "uniform", quarter ? "quarter" : "full   ", n, nz, nx, ny,
+        solver.report().dofs, w, s(0), s(1),
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -171,6 +231,9 @@ int main(int argc, char** argv) {
                     argc > 5 && std::string(argv[5]) == "ldlt" ? fem::SolverKind::Ldlt
                                                                : fem::SolverKind::Cholmod);
     if (mode == "convergence") return convergence();
+    if (mode == "span" && argc >= 3)
+      return span(std::stoi(argv[2]), argc > 3 && std::string(argv[3]) == "quarter",
+                  argc > 4 ? std::stoi(argv[4]) : 2);
     if (mode == "case" && argc >= 4) {
       const auto t0 = std::chrono::steady_clock::now();
       const int rc = chutewear::app::run_fem_command(argv[2], argv[3], false);

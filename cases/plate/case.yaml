@@ -5,8 +5,9 @@ name: plate
 
 # 1. The plate, meshed by the structured generator: x along the chute (length), y across it
 #    (width), z through the thickness; the top face (z = 10 mm) is where the material runs.
-#    30 x 20 x 2 20-node hexahedra = 50 mm elements, 2 through the 10 mm thickness: the mesh
-#    verified against plate theory to within 0.5 % (docs/validation-fem.md).
+#    30 x 20 x 2 20-node hexahedra = 50 mm elements, 2 through the 10 mm thickness: 20 across
+#    the 1 m side, the default mesh's rule (leave `elements` out to get it), within 2 % of the
+#    converged deflection and stresses (docs/fem.md, "Default mesh"; docs/validation-fem.md).
 plate:
   length: 1.5
   width: 1.0

@@ -137,13 +137,31 @@ FemCase read_fem_case(const std::string& path) {
     const YamlNode t = (*p)["thickness"];
     const double thickness = positive(t);
     t.check(thickness < std::min(spec.length, spec.width), "must be smaller than length and width");
-    const YamlNode counts = (*p)["elements"];
-    counts.check(counts.is_sequence() && counts.elements().size() == 3,
-                 "expected [along length, along width, through thickness]");
-    const auto e = counts.elements();
-    spec.elements_x = element_count(e[0]);
-    spec.elements_y = element_count(e[1]);
-    spec.layers = {{thickness, element_count(e[2]), material_of(*p, "material")}};
+    // Element counts: given, or the default mesh (docs/fem.md, "Default mesh").
+    auto [nx, ny] = default_in_plane_elements(spec.length, spec.width);
+    int through = kDefaultElementsThrough;
+    const auto counts = p->find("elements");
+    if (counts) {
+      counts->check(counts->is_sequence() && counts->elements().size() == 3,
+                    "expected [along length, along width, through thickness]");
+      const auto e = counts->elements();
+      const int across = spec.length <= spec.width ? nx : ny;
+      nx = element_count(e[0]);
+      ny = element_count(e[1]);
+      through = element_count(e[2]);
+      const int given = spec.length <= spec.width ? nx : ny;
+      if (given < across) {
+        std::ostringstream w;
+        w << counts->file() << ":" << counts->line() << ": " << counts->path() << ": " << given
+          << " elements across the " << std::min(spec.length, spec.width) << " m side, fewer "
+          << "than the " << across << " of the default mesh: the deflection and stresses of a "
+          << "clamped plate may be more than 2 % off (docs/fem.md, \"Default mesh\")";
+        c.warnings.push_back(w.str());
+      }
+    }
+    spec.elements_x = nx;
+    spec.elements_y = ny;
+    spec.layers = {{thickness, through, material_of(*p, "material")}};
     if (const auto el = p->find("element")) {
       const std::string name = el->text();
       el->check(name == "hex20" || name == "hex8", "must be hex20 or hex8");
@@ -159,8 +177,9 @@ FemCase read_fem_case(const std::string& path) {
     }
     std::uint64_t total = static_cast<std::uint64_t>(spec.elements_x) * spec.elements_y;
     for (const PlateLayer& l : spec.layers) total *= static_cast<std::uint64_t>(l.elements);
-    counts.check(total <= kMaxElements,
-                 "gives more than " + std::to_string(kMaxElements) + " elements");
+    (counts ? *counts : *p)
+        .check(total <= kMaxElements,
+               "gives more than " + std::to_string(kMaxElements) + " elements");
     c.mesh = generate_plate_mesh(spec);
     c.mesh_origin = "plate generator";
   } else {

@@ -27,6 +27,7 @@ struct FemCase {
   SolverKind solver = SolverKind::Cholmod;  ///< direct solver
   bool write_vtu = true;                    ///< write fem.vtu next to summary.json
   std::vector<std::string> notes;           ///< how loads and supports were resolved
+  std::vector<std::string> warnings;        ///< e.g. a mesh coarser than the default one
 };
 
 /// Reads and validates a case file and builds its model. Every problem (unknown key, wrong type,

@@ -123,6 +123,7 @@ nlohmann::json fem_summary(const FemCase& c, const FemResult& r) {
             {"displacement_z_m", extreme(r.extremes.displacement_z)},
             {"von_mises_Pa", extreme(r.extremes.von_mises)}}},
           {"notes", c.notes},
+          {"warnings", c.warnings},
           {"files", c.write_vtu ? nlohmann::json{"fem.vtu", "summary.json"}
                                 : nlohmann::json{"summary.json"}}};
 }

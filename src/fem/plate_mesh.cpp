@@ -25,6 +25,14 @@ std::vector<double> lattice(const std::vector<double>& element_sizes, int step) 
 
 }  // namespace
 
+std::array<int, 2> default_in_plane_elements(double length, double width) {
+  if (!(length > 0) || !(width > 0)) throw InputError("plate: length and width must be > 0");
+  const double size = std::min(length, width) / kElementsAcrossShortestSide;
+  // 1e-9: a side that is a whole number of elements long is not rounded up by one.
+  auto count = [&](double side) { return static_cast<int>(std::ceil(side / size - 1e-9)); };
+  return {count(length), count(width)};
+}
+
 Mesh generate_plate_mesh(const PlateSpec& spec) {
   if (!(spec.length > 0) || !(spec.width > 0))
     throw InputError("plate: length and width must be > 0");

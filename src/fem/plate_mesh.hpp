@@ -4,6 +4,7 @@
 
 #include "fem/mesh.hpp"
 
+#include <array>
 #include <vector>
 
 namespace chutewear::fem {
@@ -25,6 +26,17 @@ struct PlateSpec {
   std::vector<PlateLayer> layers = {{}};  ///< backing plate first, then an optional liner
   ElementType type = ElementType::Hex20;  ///< Hex20 (recommended) or Hex8
 };
+
+/// Hex20 elements across the shortest side of a plate in its default mesh (docs/fem.md, "Default
+/// mesh"): the fewest that keep the centre deflection and centre stresses of issue 20's clamped
+/// 1000 x 400 x 10 mm plates within 2 % of the converged values (docs/validation-fem.md).
+inline constexpr int kElementsAcrossShortestSide = 20;
+/// Hex20 elements through the thickness in the default mesh.
+inline constexpr int kDefaultElementsThrough = 2;
+
+/// In-plane element counts {along length, along width} of the default mesh: elements as square
+/// as the sides allow, kElementsAcrossShortestSide across the shorter side.
+std::array<int, 2> default_in_plane_elements(double length, double width);
 
 /// Builds the mesh. Named sets:
 /// - face sets and node sets "top", "bottom", "x_min", "x_max", "y_min", "y_max";

@@ -161,6 +161,25 @@ TEST_F(FemCaseTest, TriangleForcesFromCsvMatchTheirTotal) {
       std::string::npos);
 }
 
+TEST_F(FemCaseTest, PlateWithoutElementCountsGetsTheDefaultMesh) {
+  // 0.6 m x 0.4 m: kElementsAcrossShortestSide square elements across the 0.4 m side (20 mm),
+  // 30 along the 0.6 m one, kDefaultElementsThrough through the thickness; no warning.
+  const FemCase c =
+      read_fem_case(write("plate.yaml", replace(kGoodCase, "  elements: [24, 16, 2]\n", "")));
+  EXPECT_EQ(c.mesh.element_count(), 30 * 20 * 2);
+  EXPECT_TRUE(c.warnings.empty());
+  // Issue 20's 50 mm mesh of a 1000 x 400 mm plate: 8 elements across, warned about.
+  const std::string coarse = replace(
+      replace(replace(kGoodCase, "[24, 16, 2]", "[20, 8, 2]"), "length: 0.6", "length: 1.0"),
+      "width: 0.4", "width: 0.4");
+  const FemCase w = read_fem_case(write("coarse.yaml", coarse));
+  ASSERT_EQ(w.warnings.size(), 1U);
+  EXPECT_NE(w.warnings[0].find("coarse.yaml:6: plate.elements: 8 elements across the 0.4 m side, "
+                               "fewer than the 20 of the default mesh"),
+            std::string::npos)
+      << w.warnings[0];
+}
+
 TEST_F(FemCaseTest, BundledPlateCaseRuns) {
   const std::string out = (dir_ / "plate").string();
   ASSERT_EQ(app::run_fem_command(CHUTEWEAR_FEM_CASES "/plate/case.yaml", out, true), 0);

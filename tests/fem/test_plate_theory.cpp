@@ -3,6 +3,7 @@
 #include "fem/constraints.hpp"
 #include "fem/loads.hpp"
 #include "fem/plate_mesh.hpp"
+#include "fem/recovery.hpp"
 #include "fem/solver.hpp"
 #include "fem/surface_loads.hpp"
 
@@ -150,6 +151,79 @@ TEST(BeamTheory, StockyCantileverShowsShearDeformation) {
   const double timoshenko = beam_tip(0.5, 0.1, 0.1, 1000.0, true);
   EXPECT_GT(tip, eb + 0.4 * (timoshenko - eb));
   EXPECT_LT(tip, timoshenko);
+}
+
+}  // namespace
+}  // namespace chutewear::fem
+
+namespace chutewear::fem {
+namespace {
+
+// Issue 20's plates at the default mesh: 1000 x 400 x 10 mm steel, either clamped on all four
+// edges under 1 kPa ("uniform") or clamped on the long edges only, short ends free, under 1 kN
+// spread over a central 100 x 100 mm patch ("patch"). Centre deflection of the mid-plane and
+// centre stresses at the bottom face.
+struct CentreValues {
+  double w, sxx, syy;  // m, Pa, Pa
+};
+
+CentreValues narrow_plate_at_default_mesh(bool patch) {
+  const double length = 1.0, width = 0.4, h = 0.01;
+  PlateSpec spec;
+  spec.length = length;
+  spec.width = width;
+  const auto [nx, ny] = default_in_plane_elements(length, width);
+  spec.elements_x = nx;
+  spec.elements_y = ny;
+  spec.layers = {{h, kDefaultElementsThrough, 0}};
+  const Mesh mesh = generate_plate_mesh(spec);
+  Constraints bc;
+  for (const char* side : {"y_min", "y_max"}) bc.fix(mesh.node_sets.at(side));
+  if (!patch)
+    for (const char* side : {"x_min", "x_max"}) bc.fix(mesh.node_sets.at(side));
+  const std::vector<ElasticMaterial> materials = {kSteel};
+  StaticSolver solver(mesh, materials, bc);
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(3 * static_cast<Eigen::Index>(mesh.nodes.size()));
+  if (patch) {
+    SurfaceTriangleLoads loads;
+    const Eigen::Vector3d a(0.45, 0.15, h), b(0.55, 0.15, h), c(0.55, 0.25, h), d(0.45, 0.25, h);
+    loads.triangles = {{a, b, c}, {a, c, d}};
+    loads.force = {Eigen::Vector3d(0, 0, -500.0), Eigen::Vector3d(0, 0, -500.0)};
+    add_triangle_loads(mesh, mesh.face_sets.at("top"), loads, f);
+  } else {
+    add_pressure(mesh, mesh.face_sets.at("top"), 1000.0, f);
+  }
+  const Eigen::VectorXd u = solver.solve(f);
+  const NodalFields fields = recover_fields(mesh, materials, u);
+  const Voigt& s = fields.stress[static_cast<size_t>(
+      nearest_node(mesh, Eigen::Vector3d(length / 2, width / 2, 0.0)))];
+  return {-mid_plane_uz(mesh, u, length / 2, width / 2, h / 2), s(0), s(1)};
+}
+
+// References: the converged 3-D solution of the same model, Richardson-extrapolated (observed
+// order 1.3-2) from quarter models with 32, 64 and 128 hex20 elements across the 400 mm span,
+// 2 through the thickness (`fem_bench span`, docs/validation-fem.md: the extrapolation adds
+// 0.1 % to the finest deflection, 4 elements through the thickness another 0.1 %). They agree
+// with the Kirchhoff plate of Timoshenko & Woinowsky-Krieger, Theory of Plates and Shells, 1959,
+// Table 35 (clamped, b/a = 2 and infinity bracket b/a = 2.5: sigma_yy 396-400 kPa, sigma_xx
+// 152-120 kPa at 1 kPa) with the 3-D plate's transverse shear (about +0.9 % on the deflection
+// of a clamped 10 mm strip over 400 mm). The tolerance is issue 20's 2 %; the default mesh
+// measures -1.2 % (deflection) and -0.6 % (stress), the old 50 mm mesh -6.2 % and -7.3 %.
+constexpr double kUniformW = 3.566e-6, kUniformSxx = 1.2960e5, kUniformSyy = 4.0247e5;
+constexpr double kPatchW = 5.4375e-5, kPatchSxx = 7.937e6, kPatchSyy = 9.685e6;
+
+TEST(PlateTheory, DefaultMeshOfANarrowClampedPlateIsWithinTwoPercent) {
+  const CentreValues v = narrow_plate_at_default_mesh(false);
+  EXPECT_NEAR(v.w / kUniformW, 1.0, 0.02) << v.w;
+  EXPECT_NEAR(v.sxx / kUniformSxx, 1.0, 0.02) << v.sxx;
+  EXPECT_NEAR(v.syy / kUniformSyy, 1.0, 0.02) << v.syy;
+}
+
+TEST(PlateTheory, DefaultMeshOfAPlateClampedOnItsLongEdgesUnderAPatchIsWithinTwoPercent) {
+  const CentreValues v = narrow_plate_at_default_mesh(true);
+  EXPECT_NEAR(v.w / kPatchW, 1.0, 0.02) << v.w;
+  EXPECT_NEAR(v.sxx / kPatchSxx, 1.0, 0.02) << v.sxx;
+  EXPECT_NEAR(v.syy / kPatchSyy, 1.0, 0.02) << v.syy;
 }
 
 }  // namespace
