@@ -118,7 +118,10 @@ ChuteFem::ChuteFem(const TriangleMesh& mesh, const ChuteFemSpec& spec, const std
   length_ = x1 - x0;
   width_ = y1 - y0;
   thickness_ = spec.plate_thickness + spec.liner_thickness;
-  // Elements: the DEM grid when the vertices form a full, evenly spaced one.
+  // Elements (docs/coupling.md): on a DEM mesh that is a full, evenly spaced grid, its cells
+  // each split into k × k, k the least that gives the default mesh's count across the width
+  // (fem::kElementsAcrossShortestSide; length_ ≥ width_), so every DEM vertex stays an FEM
+  // node; on any other mesh cells about as long as its triangles, at least the default mesh's.
   const double tol = 1e-9 * size;
   std::vector<double> xs, ys;
   for (const Vec3& v : mesh.vertices()) {
@@ -129,14 +132,16 @@ ChuteFem::ChuteFem(const TriangleMesh& mesh, const ChuteFemSpec& spec, const std
   const bool grid = ux.size() * uy.size() == mesh.num_vertices() && evenly_spaced(ux, tol) &&
                     evenly_spaced(uy, tol);
   const double cell = std::sqrt(2.0 * area / static_cast<double>(mesh.num_triangles()));
+  const auto [default_x, default_y] = fem::default_in_plane_elements(length_, width_);
+  const int grid_x = static_cast<int>(ux.size()) - 1, grid_y = static_cast<int>(uy.size()) - 1;
+  const int k = grid ? (fem::kElementsAcrossShortestSide + grid_y - 1) / grid_y : 1;
   nx_ = spec.elements_x > 0 ? spec.elements_x
-                            : (grid ? static_cast<int>(ux.size()) - 1
-                                    : std::max(2, static_cast<int>(std::lround(length_ / cell))));
+        : grid              ? k * grid_x
+                            : std::max(default_x, static_cast<int>(std::lround(length_ / cell)));
   ny_ = spec.elements_y > 0 ? spec.elements_y
-                            : (grid ? static_cast<int>(uy.size()) - 1
-                                    : std::max(2, static_cast<int>(std::lround(width_ / cell))));
-  nodes_coincide_ =
-      grid && nx_ == static_cast<int>(ux.size()) - 1 && ny_ == static_cast<int>(uy.size()) - 1;
+        : grid              ? k * grid_y
+                            : std::max(default_y, static_cast<int>(std::lround(width_ / cell)));
+  nodes_coincide_ = grid && nx_ % grid_x == 0 && ny_ % grid_y == 0;
 
   fem::PlateSpec plate;
   plate.length = length_;

@@ -11,6 +11,8 @@
 
 #include "core/error.hpp"
 #include "coupling/chute_fem.hpp"
+#include "fem/constraints.hpp"
+#include "fem/plate_mesh.hpp"
 #include "geometry/primitives.hpp"
 #include "record.hpp"
 
@@ -181,6 +183,68 @@ TEST(ChuteFem, CoincidentVerticesTakeTheNodalDisplacement) {
     worst = std::max(worst, norm(s.vertex_displacement[v] - nodal) / w);
   }
   test::record("relative_vertex_node_difference", worst);
+}
+
+// Centre deflection (at the DEM vertex there) and centre stresses (plate frame, bottom face) of
+// a chute plate of `length` × `width` under the uniform pressure.
+struct CentreValues {
+  double w, sxx, syy;  // m, Pa, Pa
+};
+
+CentreValues centre_values(ChuteFem& fem, const TriangleMesh& m, double length, double width) {
+  const ChuteFemSolution s = fem.solve(uniform_pressure(m, kPressure));
+  const int centre = vertex_at(m, {0.5 * length, 0.5 * width, 0.0});
+  EXPECT_GE(centre, 0);
+  const fem::Mesh& plate = fem.fem_mesh();
+  const int bottom = fem::nearest_node(plate, Eigen::Vector3d(0.5 * length, 0.5 * width, 0.0));
+  EXPECT_LT((plate.nodes[static_cast<std::size_t>(bottom)] -
+             Eigen::Vector3d(0.5 * length, 0.5 * width, 0.0))
+                .norm(),
+            1e-9);
+  const fem::Voigt& sigma = s.fields.stress[static_cast<std::size_t>(bottom)];
+  return {-s.vertex_displacement[static_cast<std::size_t>(std::max(centre, 0))].z, sigma(0),
+          sigma(1)};
+}
+
+TEST(ChuteFem, CoarseDemMeshIsRefinedToTheDefaultFemMesh) {
+  // The transfer chute's plate (1.0 m × 0.6 m, 8 mm steel under a 10 mm liner, one hex20 through
+  // each, clamped edges) under DEM triangles of 100 mm, the size coarse-grained 20–30 mm
+  // particles call for: 6 cells across the 0.6 m span. The FEM splits each DEM cell so the span
+  // has the default mesh's element count, and every DEM vertex stays an FEM node.
+  const double length = 1.0, width = 0.6;
+  PlateSpec coarse;
+  coarse.length = length;
+  coarse.width = width;
+  coarse.triangle_size = 0.1;
+  const TriangleMesh m = make_plate(coarse);
+  ChuteFemSpec spec;
+  ChuteFem fem(m, spec, "coarse");
+  EXPECT_TRUE(fem.nodes_coincide());
+  EXPECT_GE(fem.elements_y(), fem::kElementsAcrossShortestSide);
+  const CentreValues v = centre_values(fem, m, length, width);
+  // The same plate solved fine: 60 × 36 elements (16.7 mm), 1.5 times finer, whose own error
+  // is about 0.6 times the default mesh's (observed order 1.3-2, docs/validation-fem.md); the
+  // default mesh's 2 % (issue 20) then holds against the converged plate too. Measured:
+  // -0.4 % deflection, -0.1 % stress; 10 × 6 elements (the DEM cells) gave -8.7 % and -5 %.
+  spec.elements_x = 60;
+  spec.elements_y = 36;
+  ChuteFem fine(m, spec, "fine");
+  const CentreValues ref = centre_values(fine, m, length, width);
+  EXPECT_NEAR(v.w / ref.w, 1.0, 0.02);
+  EXPECT_NEAR(v.sxx / ref.sxx, 1.0, 0.02);
+  EXPECT_NEAR(v.syy / ref.syy, 1.0, 0.02);
+  test::record("elements", fem.elements_x() * 1000 + fem.elements_y());
+  test::record("deflection_ratio", v.w / ref.w);
+  test::record("sxx_ratio", v.sxx / ref.sxx);
+  test::record("syy_ratio", v.syy / ref.syy);
+  // The total force of the coarse triangles reaches the refined FEM exactly (rounding only).
+  std::vector<Vec3> f = uniform_pressure(m, kPressure);
+  Vec3 total;
+  for (std::size_t t = 0; t < f.size(); ++t) {
+    f[t] += Vec3{40.0 * static_cast<double>(t % 7), -15.0, 0.0};
+    total += f[t];
+  }
+  EXPECT_LT(norm(fem.solve(f).applied_force - total), 1e-12 * norm(total));
 }
 
 TEST(ChuteFem, RefusesAMeshThatIsNotFlat) {
