@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "app/calibrate_command.hpp"
 
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 
@@ -12,6 +13,8 @@
 
 namespace chutewear::app {
 namespace {
+
+constexpr double kMaxWearRateMmH = 3.6e6;  // 1 m/s
 
 ProgressLog logger(bool quiet) {
   return [quiet](const std::string& line) {
@@ -59,6 +62,14 @@ int wear(const CalibrateArgs& a) {
     measured = parse_wear_depth(a.measured_depth, "--measured-depth") /
                parse_duration_hours(a.duration, "--duration");
   }
+  // W = W_ref H / H_sim scales with the measured rate: a rate beyond any wear (faster than
+  // 1 m/s, 3.6e6 mm/h) or one that underflows would write a meaningless W.
+  if (!(std::isnormal(measured) && measured <= kMaxWearRateMmH))
+    throw InputError(
+        "calibrate wear: the measured wear rate " + number_text(measured) +
+        " mm/h is out of range (above 0 and at most 3.6e6 mm/h = 1 m/s), from " +
+        (rate ? "--measured-rate '" + a.measured_rate + "'"
+              : "--measured-depth '" + a.measured_depth + "' / --duration '" + a.duration + "'"));
   const YamlNode root = YamlNode::load_file(a.config);
   const std::string name = root.has("name") ? root["name"].text() : "wear-tester";
   const std::string out = a.out_dir.empty() ? "results/" + name + "-calibration" : a.out_dir;

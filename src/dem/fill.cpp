@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: MIT
 #include "dem/fill.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <string>
 #include <unordered_map>
 
 #include "core/error.hpp"
+#include "core/memory_budget.hpp"
 
 namespace chutewear {
 
@@ -19,19 +22,42 @@ double uniform01(std::uint64_t& state) {
   return static_cast<double>(z >> 11) * 0x1.0p-53;
 }
 
+namespace {
+
+// Lattice sites along each axis, as doubles (a 1e12 m box has more than an int holds).
+std::array<double, 3> lattice_sites(const LatticeFill& fill) {
+  const double margin = fill.radius + fill.jitter;
+  std::array<double, 3> n{};
+  for (int d = 0; d < 3; ++d) {
+    const double usable = fill.box.max[d] - fill.box.min[d] - 2.0 * margin;
+    n[d] = usable < 0.0 ? 0.0 : std::floor(usable / fill.spacing + 1e-9) + 1.0;
+  }
+  return n;
+}
+
+}  // namespace
+
+double lattice_fill_size(const LatticeFill& fill) {
+  const auto n = lattice_sites(fill);
+  const double capacity = n[0] * n[1] * n[2];
+  return fill.count ? std::min(static_cast<double>(*fill.count), capacity) : capacity;
+}
+
 std::vector<ParticleSpec> generate(const LatticeFill& fill) {
   std::uint64_t rng = fill.seed;
   const double margin = fill.radius + fill.jitter;
-  int n[3];
-  for (int d = 0; d < 3; ++d) {
-    const double usable = fill.box.max[d] - fill.box.min[d] - 2.0 * margin;
-    n[d] = usable < 0.0 ? 0 : static_cast<int>(std::floor(usable / fill.spacing + 1e-9)) + 1;
-  }
-  const std::uint64_t capacity = static_cast<std::uint64_t>(n[0]) * n[1] * n[2];
-  if (capacity == 0)
+  const double size = lattice_fill_size(fill);
+  if (size == 0.0)
     throw InputError("lattice fill: not one sphere of radius " + std::to_string(fill.radius) +
                      " m fits in the box");
-  const std::uint64_t count = fill.count ? std::min(*fill.count, capacity) : capacity;
+  if (size > static_cast<double>(kMaxParticles))
+    throw InputError("lattice fill: " + number_text(size) + " spheres are more than " +
+                     std::to_string(kMaxParticles) + " (32-bit particle indices); give a count");
+  const auto sites = lattice_sites(fill);
+  // Each axis with more sites than an int holds is cut to what the count can reach.
+  int n[3];
+  for (int d = 0; d < 3; ++d) n[d] = static_cast<int>(std::min(sites[d], size));
+  const auto count = static_cast<std::uint64_t>(size);
   std::vector<ParticleSpec> out;
   out.reserve(count);
   for (int k = 0; k < n[2] && out.size() < count; ++k)
@@ -64,6 +90,21 @@ std::vector<ParticleSpec> generate(const RandomFill& fill) {
     return static_cast<std::uint64_t>((k[0] * 73856093) ^ (k[1] * 19349663) ^ (k[2] * 83492791));
   };
   std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> grid;
+  // The spheres cannot fill more of the box than the densest packing of equal spheres,
+  // π/√18 (Kepler's conjecture, proved by Hales 2005): refuse at once, not after 1000 × count
+  // attempts.
+  const double box_volume = (fill.box.max.x - fill.box.min.x) * (fill.box.max.y - fill.box.min.y) *
+                            (fill.box.max.z - fill.box.min.z);
+  const double sphere_volume = 4.0 / 3.0 * std::numbers::pi * std::pow(fill.radius_min, 3);
+  if (static_cast<double>(fill.count) * sphere_volume >
+      std::numbers::pi / std::sqrt(18.0) * box_volume)
+    throw InputError("random fill: " + std::to_string(fill.count) + " spheres of radius " +
+                     number_text(fill.radius_min) +
+                     " m hold more volume than the densest packing (" +
+                     "0.74) of the box; enlarge the box or lower the count");
+  if (fill.count > kMaxParticles)
+    throw InputError("random fill: " + std::to_string(fill.count) + " spheres are more than " +
+                     std::to_string(kMaxParticles) + " (32-bit particle indices)");
   std::vector<ParticleSpec> out;
   out.reserve(fill.count);
   const std::uint64_t max_attempts = 1000 * fill.count + 1000;

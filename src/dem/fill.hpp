@@ -39,11 +39,16 @@ struct RandomFill {
   MaterialId material{};
 };
 
+/// How many spheres a lattice fill places: `count`, or as many as the box holds when fewer or no
+/// count is given. Exact as a double up to 2^53, so boxes of any size give a number to check.
+double lattice_fill_size(const LatticeFill& fill);
+
 /// The spheres of a lattice fill. Throws InputError if not even one sphere fits.
 std::vector<ParticleSpec> generate(const LatticeFill& fill);
 
-/// The spheres of a random fill, not overlapping each other. Throws InputError naming how many
-/// were placed if the box is too full to place `count` spheres.
+/// The spheres of a random fill, not overlapping each other. Throws InputError at once when the
+/// spheres (of the smallest radius) hold more volume than the densest packing of the box
+/// (π/√18 ≈ 0.7405), and naming how many were placed if the box is too full to place `count`.
 std::vector<ParticleSpec> generate(const RandomFill& fill);
 
 /// Uniform double in [0, 1) from a 64-bit engine, portable across standard libraries.

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/memory_budget.hpp"
 
 namespace chutewear {
 namespace {
@@ -90,6 +91,16 @@ int cells(const std::string& what, const std::string& name, double length, doubl
   return std::max(1, static_cast<int>(n));
 }
 
+// Refuses a mesh of `triangles` triangles that the triangle ids (32-bit) or the machine's
+// memory cannot hold, before any is built (segment counts may multiply to 1e10).
+void require_buildable(const std::string& what, const std::string& name, double triangles) {
+  const std::string head = what + " '" + name + "': " + fmt(triangles) + " triangles ";
+  if (triangles > 4294967295.0)
+    throw InputError(head + "are more than a mesh can number (2^32 - 1); use fewer segments");
+  if (const auto short_of = memory_shortfall(triangles * kBytesPerTriangle, "the mesh"))
+    throw InputError(head + *short_of + "; use fewer segments or larger triangles");
+}
+
 // A bilinear grid over the planar quad (b0, b1, t1, t0): u from the b edge to the t edge (nu
 // cells), v from the 0 side to the 1 side (nv cells).
 void add_grid(Builder& out, const Vec3& b0, const Vec3& b1, const Vec3& t1, const Vec3& t0, int nu,
@@ -142,6 +153,7 @@ TriangleMesh make_plate(const PlateSpec& s) {
   if (static_cast<double>(nx) * ny > kMaxCells) {
     throw InputError(what + " '" + s.name + "': triangle_size too small (over 5e7 cells)");
   }
+  require_buildable(what, s.name, 2.0 * nx * ny);
   Builder out;
   add_grid(out, {0, 0, 0}, {0, s.width, 0}, {s.length, s.width, 0}, {s.length, 0, 0}, nx, ny,
            {0, 0, 1});
@@ -161,6 +173,7 @@ TriangleMesh make_open_box(const OpenBoxSpec& s) {
   const Vec3 f00{-x, -y, 0}, f10{x, -y, 0}, f11{x, y, 0}, f01{-x, y, 0};
   const Vec3 up{0, 0, h};
   const double k = sign(s.normals);
+  require_buildable(what, s.name, 2.0 * (double(nx) * ny + 2.0 * nz * (double(nx) + ny)));
   Builder out;
   add_grid(out, f00, f01, f11, f10, nx, ny, k * Vec3{0, 0, 1});             // floor
   add_grid(out, f00, f10, f10 + up, f00 + up, nz, nx, k * Vec3{0, 1, 0});   // y = −width/2
@@ -190,6 +203,7 @@ TriangleMesh make_hopper(const RectangularHopperSpec& s) {
   const int nx = cells(what, s.name, s.top_length, s.triangle_size);
   const int ny = cells(what, s.name, s.top_width, s.triangle_size);
   const double k = sign(s.normals);
+  require_buildable(what, s.name, 2.0 * nu * (2.0 * nx + 2.0 * ny));
   Builder out;
   for (int w = 0; w < 4; ++w) {
     const int w1 = (w + 1) % 4;
@@ -210,6 +224,7 @@ TriangleMesh make_hopper(const ConicalHopperSpec& s) {
   if (s.outlet_radius > s.top_radius) {
     throw InputError(what + " '" + s.name + "': outlet_radius must not exceed top_radius");
   }
+  require_buildable(what, s.name, 2.0 * s.slant_segments * double(s.segments));
   Builder out;
   const int n = s.slant_segments;
   add_revolution(
@@ -227,6 +242,7 @@ TriangleMesh make_cylinder(const CylinderSpec& s) {
   require_positive(what, s.name, "height", s.height);
   require_count(what, s.name, "segments", s.segments, 3);
   require_count(what, s.name, "axial_segments", s.axial_segments, 1);
+  require_buildable(what, s.name, 2.0 * s.axial_segments * double(s.segments));
   Builder out;
   const int n = s.axial_segments;
   add_revolution(
@@ -243,6 +259,7 @@ TriangleMesh make_disc(const DiscSpec& s) {
   if (!(s.hole_radius >= 0.0) || !(s.hole_radius < s.radius)) {
     throw InputError(what + " '" + s.name + "': hole_radius must be >= 0 and < radius");
   }
+  require_buildable(what, s.name, 2.0 * s.radial_segments * double(s.segments));
   const int n = s.radial_segments, m = s.segments;
   auto r = [&](int i) {
     return i == n ? s.radius : s.hole_radius + (s.radius - s.hole_radius) * i / n;

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/memory_budget.hpp"
 
 namespace chutewear {
 namespace {
@@ -208,8 +209,21 @@ TriangleMesh read_stl(const std::filesystem::path& path, const StlOptions& optio
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) fail("STL file not found");
   if (std::filesystem::is_directory(path, ec)) fail("is a directory, not an STL file");
+  // A device (/dev/zero) or a pipe never ends. A file is read whole; a binary one's triangles
+  // (50 B each in the file) become facets (72 B) and mesh triangles.
+  if (!std::filesystem::is_regular_file(path, ec)) fail("not a regular file, not an STL file");
   std::ifstream in(path, std::ios::binary);
   if (!in) fail("cannot open the STL file");
+  const auto bytes = static_cast<double>(std::filesystem::file_size(path, ec));
+  char header[84];
+  const bool binary =
+      in.read(header, sizeof header) && bytes == 84 + 50.0 * read_u32_le(header + 80);
+  in.clear();
+  in.seekg(0);
+  const double triangles = binary ? (bytes - 84) / 50 : 0.0;
+  if (const auto short_of =
+          memory_shortfall(bytes + triangles * (72.0 + kBytesPerTriangle), "reading the STL file"))
+    fail(*short_of);
   const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) fail("read error");
   if (data.empty()) fail("empty file");

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/memory_budget.hpp"
 #include "dem/bodies.hpp"
 #include "dem/fill.hpp"
 #include "dem/material_presets.hpp"
@@ -194,7 +195,7 @@ void read_particles(const YamlNode& root, Case& c) {
   for (const YamlNode& p : list->elements()) {
     p.allow_only({"position", "velocity", "angular_velocity", "radius", "material"});
     ParticleSpec s;
-    s.position = p["position"].vec3();
+    s.position = p["position"].position();
     if (const auto v = p.find("velocity")) s.velocity = v->vec3();
     if (const auto w = p.find("angular_velocity")) s.angular_velocity = w->vec3();
     s.radius = p["radius"].positive();
@@ -223,6 +224,9 @@ std::vector<CsvSphere> read_sphere_csv(const YamlNode& file_node, const std::str
   const std::filesystem::path rel = file_node.text();
   const std::filesystem::path path =
       rel.is_absolute() ? rel : std::filesystem::path(case_file).parent_path() / rel;
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    file_node.check(false, path.string() + " is not a regular file (a CSV file of spheres)");
   std::ifstream in(path);
   if (!in) file_node.check(false, "cannot open the CSV file " + path.string());
   const auto split = [](const std::string& line) {
@@ -371,6 +375,22 @@ void add_clumps(Case& c, const std::vector<ParticleSpec>& specs, std::uint32_t k
   }
 }
 
+// Refuses a fill of `n` spheres or clumps (of template `clump`) that, with the particles before
+// it, the particle indices or the machine's memory cannot hold, before any is placed.
+void require_room(const YamlNode& where, const Case& c, double n,
+                  std::optional<std::uint32_t> clump) {
+  const double spheres =
+      clump ? n * static_cast<double>(c.world.clump_templates[*clump].spheres.size()) : n;
+  const double total = static_cast<double>(c.world.particles.size()) + spheres;
+  const std::string what = "this fill of " + number_text(spheres) + " spheres";
+  if (total > static_cast<double>(kMaxParticles))
+    where.check(false, what + " makes more particles than a case may hold (" +
+                           std::to_string(kMaxParticles) + ")");
+  if (const auto short_of =
+          memory_shortfall(total * kBytesPerParticle, number_text(total) + " particles"))
+    where.check(false, what + " " + *short_of);
+}
+
 void read_fills(const YamlNode& root, Case& c) {
   const auto list = root.find("fills");
   if (!list) return;
@@ -406,6 +426,7 @@ void read_fills(const YamlNode& root, Case& c) {
       seed = l.seed;
       if (const auto v = f.find("velocity")) l.velocity = v->vec3();
       l.material = material;
+      require_room(f.has("count") ? f["count"] : f, c, lattice_fill_size(l), clump);
       try {
         specs = generate(l);
       } catch (const InputError& e) {
@@ -428,6 +449,7 @@ void read_fills(const YamlNode& root, Case& c) {
       seed = r.seed;
       if (const auto v = f.find("velocity")) r.velocity = v->vec3();
       r.material = material;
+      require_room(f["count"], c, static_cast<double>(r.count), clump);
       try {
         specs = generate(r);
       } catch (const InputError& e) {
@@ -474,7 +496,7 @@ void read_walls(const YamlNode& root, Case& c) {
       const YamlNode nn = w["normal"];
       const Vec3 n = nn.vec3();
       nn.check(norm(n) > 0.0, "must not be the zero vector");
-      c.world.walls.push_back({name, w["point"].vec3(), n / norm(n), material});
+      c.world.walls.push_back({name, w["point"].position(), n / norm(n), material});
     } else if (kind == "box") {
       w.allow_only({"kind", "name", "material", "min", "max", "open"});
       const Box b = read_box(w);
@@ -689,10 +711,18 @@ Case read_case_text(const std::string& text, const std::string& file) {
     c.fingerprint = fingerprint(text);
     return c;
   }
-  // A scenario: its generated case is parsed like any other (messages name the generated
-  // text, written to the output folder as case_expanded.yaml).
+  // A scenario: its generated case is parsed like any other. The scenario's reader checks the
+  // user's keys; should the generated case still be refused, the message starts at the user's
+  // file and its `scenario` key, then quotes the generated text's own (written to the output
+  // folder as case_expanded.yaml by `run`).
   const std::string expanded = expand_named_scenario(root);
-  Case c = parse(YamlNode::load_string(expanded, file + " (expanded scenario)"), file);
+  std::optional<Case> parsed;
+  try {
+    parsed.emplace(parse(YamlNode::load_string(expanded, "(expanded scenario)"), file));
+  } catch (const InputError& e) {
+    root["scenario"].fail(std::string("the case this scenario generates is refused: ") + e.what());
+  }
+  Case c = std::move(*parsed);
   c.file = file;
   c.expanded = expanded;
   c.fingerprint = fingerprint(text);

@@ -1,13 +1,19 @@
 // SPDX-License-Identifier: MIT
 #include "io/chute_reader.hpp"
 
-#include "io/json_units.hpp"
-
 #include <algorithm>
+
+#include "core/error.hpp"
+#include "core/memory_budget.hpp"
+#include "io/json_units.hpp"
 
 namespace chutewear {
 
 namespace {
+
+// The limits of an `fem` case's generated plate (fem_case.cpp, docs/fem.md).
+constexpr int kMaxElementsPerAxis = 2000;
+constexpr double kMaxElements = 2e6;
 
 // A layer: thickness and elastic constants (steel by default).
 void read_layer(const YamlNode& node, double& thickness, fem::ElasticMaterial& m,
@@ -20,6 +26,30 @@ void read_layer(const YamlNode& node, double& thickness, fem::ElasticMaterial& m
     m.poisson_ratio = v->number();
     v->check(m.poisson_ratio > -1.0 && m.poisson_ratio < 0.5, "must be in (-1, 0.5)");
   }
+}
+
+// Refuses a plate whose FEM (hex20, its stiffness matrix and factor) the machine's memory cannot
+// hold. Plate elements: along × across where given; with neither, the DEM mesh's grid, one
+// element per two triangles; with one, that one (the other side at least 1). Nodes of nx × ny × nz
+// hex20 elements: corners (nx+1)(ny+1)(nz+1), mid-edge nodes [nx(ny+1) + (nx+1)ny](nz+1) +
+// (nx+1)(ny+1)nz, at least E (4 nz + 3) for E = nx ny.
+void require_fem_memory(const YamlNode& node, const ChuteFemSpec& fem, const MeshWall& mesh) {
+  double plate_elements = 0.5 * static_cast<double>(mesh.mesh().num_triangles());
+  if (fem.elements_x > 0 && fem.elements_y > 0)
+    plate_elements = static_cast<double>(fem.elements_x) * fem.elements_y;
+  else if (fem.elements_x > 0 || fem.elements_y > 0)  // the other side follows the mesh: ≥ 1
+    plate_elements = static_cast<double>(fem.elements_x + fem.elements_y);
+  const double nz = fem.elements_through * (fem.liner_thickness > 0.0 ? 2.0 : 1.0);
+  if (plate_elements * nz > kMaxElements)
+    node.fail("the plate's FEM would have " + number_text(plate_elements * nz) +
+              " hex20 elements, more than " + number_text(kMaxElements) +
+              " (the limit of an `fem` case, docs/fem.md); give fewer chute.elements or a coarser "
+              "mesh");
+  const double nodes = plate_elements * (4.0 * nz + 3.0);
+  if (const auto short_of = memory_shortfall(
+          nodes * kBytesPerFemNode, "the plate's FEM (" + number_text(nodes) + " nodes of " +
+                                        number_text(plate_elements * nz) + " hex20 elements)"))
+    node.fail(*short_of + "; give fewer chute.elements or a coarser mesh");
 }
 
 }  // namespace
@@ -50,13 +80,14 @@ void read_chute(const YamlNode& node, Case& c) {
   }
   if (const auto e = node.find("elements")) {
     e->allow_only({"along", "across", "through"});
-    if (const auto a = e->find("along")) s.fem.elements_x = static_cast<int>(a->count());
-    if (const auto a = e->find("across")) s.fem.elements_y = static_cast<int>(a->count());
-    if (const auto a = e->find("through")) {
-      s.fem.elements_through = static_cast<int>(a->count());
-      a->check(s.fem.elements_through >= 1, "must be ≥ 1");
-    }
+    // Omitted, along and across follow the DEM mesh (ChuteFemSpec); given, 1 to 2000 like an
+    // `fem` case's plate (docs/fem.md).
+    if (const auto a = e->find("along")) s.fem.elements_x = a->count_in(1, kMaxElementsPerAxis);
+    if (const auto a = e->find("across")) s.fem.elements_y = a->count_in(1, kMaxElementsPerAxis);
+    if (const auto a = e->find("through"))
+      s.fem.elements_through = a->count_in(1, kMaxElementsPerAxis);
   }
+  require_fem_memory(node, s.fem, c.world.meshes[s.mesh_index]);
   if (const auto st = node.find("steady_from")) {
     s.steady_from = st->non_negative();
     st->check(s.steady_from < c.end_time, "must be before end_time");

@@ -44,10 +44,16 @@ struct TesterGrains {
   /// The radius of the grain's smallest extent that decides rods, tolerances and clearances
   /// [m]: the sphere radius, or half the clump's length.
   double radius() const;
-  /// The case's `clumps` block for the grains ("" for spheres).
-  std::string clumps_yaml() const;
-  /// The grain lines of a factory (material, and clump or radius), indented 4.
-  std::string factory_yaml() const;
+  /// Adds the grains' clump template `grain` to the case's `clumps` (nothing for spheres).
+  void add_clumps(YAML::Node& doc) const;
+  /// The factory `fill` of the grains: `count` of them inserted in `region` (of kind box or
+  /// cylinder) every `insert_every` seconds.
+  YAML::Node factory(const char* region_kind, const YAML::Node& region, std::uint64_t count,
+                     const char* insert_every, std::uint64_t seed) const;
+  /// The case's `materials`: the grains' preset and steel.
+  YAML::Node materials() const;
+  /// An interaction entry of the grains with the material `other`.
+  YAML::Node interaction(const std::string& other, double sliding, double rolling) const;
 };
 
 /// Reads the grains of a tester file. Throws InputError naming the file, line, key and value.

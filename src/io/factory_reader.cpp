@@ -173,7 +173,7 @@ SizeDistribution read_clump_sizes(const YamlNode& f, const std::string& factory,
 }  // namespace
 
 Box read_box(const YamlNode& n) {
-  Box b{n["min"].vec3(), n["max"].vec3()};
+  Box b{n["min"].position(), n["max"].position()};
   for (int d = 0; d < 3; ++d)
     if (!(b.max[d] > b.min[d])) n["max"].check(false, "must exceed min in every coordinate");
   return b;
@@ -271,7 +271,7 @@ std::vector<OutflowRegion> read_outflows(const YamlNode& list, json& echo, doubl
       p.allow_only({"point", "normal"});
       const Vec3 n = p["normal"].vec3();
       p["normal"].check(norm(n) > 0.0, "must not be the zero vector");
-      shape = BeyondPlane{p["point"].vec3(), n};
+      shape = BeyondPlane{p["point"].position(), n};
       kind = "beyond_plane";
     }
     echo.push_back({{"name", name}, {"kind", kind}});

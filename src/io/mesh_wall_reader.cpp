@@ -37,7 +37,7 @@ RigidTransform read_placement(const YamlNode& w) {
   const auto p = w.find("placement");
   if (!p) return t;
   p->allow_only({"translate", "axis", "angle_deg"});
-  if (const auto v = p->find("translate")) t.translation = v->vec3();
+  if (const auto v = p->find("translate")) t.translation = v->position();
   if (const auto a = p->find("axis")) t.axis = unit(*a);
   if (const auto a = p->find("angle_deg")) t.angle_deg = a->number();
   return t;
@@ -66,7 +66,7 @@ RigidMotion read_motion(const YamlNode& w, json& echo) {
   if (const auto v = node->find("velocity")) m.velocity = v->vec3();
   if (const auto r = node->find("rotation")) {
     r->allow_only({"axis_point", "axis", "angular_speed", "rpm", "ramp_time"});
-    m.axis_point = (*r)["axis_point"].vec3();
+    m.axis_point = (*r)["axis_point"].position();
     m.axis = unit((*r)["axis"]);
     m.angular_speed = read_rate(*r);
     if (const auto t = r->find("ramp_time")) {
@@ -89,7 +89,7 @@ SurfaceMotion read_surface(const YamlNode& w, json& echo) {
   }
   if (const auto r = w.find("surface_rotation")) {
     r->allow_only({"axis_point", "axis", "angular_speed", "rpm"});
-    s.spin_point = (*r)["axis_point"].vec3();
+    s.spin_point = (*r)["axis_point"].position();
     s.spin_axis = unit((*r)["axis"]);
     s.spin_rate = read_rate(*r);
     echo["surface_rotation_rad_s"] = s.spin_rate;

@@ -2,14 +2,84 @@
 #include "io/yaml_reader.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "core/error.hpp"
 
 namespace chutewear {
 
+namespace {
+
+// A case file larger than this is not a hand-written case (particles in bulk go into a CSV fill).
+constexpr std::uintmax_t kMaxTextBytes = 64u << 20;
+// Nested deeper than this is no case either; a recursive alias (`&x [*x]`) would never end.
+constexpr int kMaxDepth = 64;
+// Nodes walked at most: aliases may repeat a subtree, and a "billion laughs" file repeats it
+// exponentially often.
+constexpr std::uint64_t kMaxNodes = 20'000'000;
+constexpr double kMaxCoordinate = 1e5;  // m
+
+std::string where(const std::string& file, const YAML::Node& n, const std::string& path) {
+  return file + ":" + std::to_string(n.Mark().line + 1) + ": " +
+         (path.empty() ? std::string("(top level)") : path) + ": ";
+}
+
+std::string flow(const YAML::Node& n) {
+  if (n.IsNull()) return "~";
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  return e.c_str();
+}
+
+// What yaml-cpp accepts and a case must not hold: a key that is not a scalar, a key given twice
+// in one mapping (yaml-cpp keeps both, and lookups find the first).
+void check_keys(const YAML::Node& n, const std::string& path, const std::string& file, int depth,
+                std::uint64_t& visited) {
+  if (++visited > kMaxNodes)
+    throw InputError(file + ": more than " + std::to_string(kMaxNodes) +
+                     " values (aliases repeating a part of the file?)");
+  if (depth > kMaxDepth)
+    throw InputError(where(file, n, path) + "nested deeper than " + std::to_string(kMaxDepth) +
+                     " levels (a recursive alias?)");
+  if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i)
+      check_keys(n[i], path + "[" + std::to_string(i) + "]", file, depth + 1, visited);
+    return;
+  }
+  if (!n.IsMap()) return;
+  std::map<std::string, int> first_line;
+  for (const auto& kv : n) {
+    if (!kv.first.IsScalar())
+      throw InputError(where(file, kv.first, path) + "a key must be a name, got " + flow(kv.first));
+    const std::string key = kv.first.Scalar();
+    const std::string child = path.empty() ? key : path + "." + key;
+    const int line = kv.first.Mark().line + 1;
+    const auto [it, fresh] = first_line.emplace(key, line);
+    if (!fresh)
+      throw InputError(where(file, kv.first, child) + "the key '" + key +
+                       "' is given twice (first at line " + std::to_string(it->second) +
+                       "); give each key once");
+    check_keys(kv.second, child, file, depth + 1, visited);
+  }
+}
+
+}  // namespace
+
 std::string read_text_file(const std::string& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status))
+    throw InputError(path + ": cannot open the case file");
+  if (!std::filesystem::is_regular_file(status))
+    throw InputError(path + ": not a regular file (a case is a YAML text file)");
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxTextBytes)
+    throw InputError(path + ": " + std::to_string(size) + " bytes; a case file is at most " +
+                     std::to_string(kMaxTextBytes >> 20) +
+                     " MiB (many particles go into a CSV fill)");
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open the case file");
   std::stringstream text;
@@ -17,20 +87,27 @@ std::string read_text_file(const std::string& path) {
   return text.str();
 }
 
+YAML::Node parse_yaml(const std::string& text, const std::string& file) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+  }
+  std::uint64_t visited = 0;
+  check_keys(root, "", file, 0, visited);
+  return root;
+}
+
 YamlNode YamlNode::load_file(const std::string& path) {
   return load_string(read_text_file(path), path);
 }
 
 YamlNode YamlNode::load_string(const std::string& text, const std::string& file) {
-  auto name = std::make_shared<const std::string>(file);
-  try {
-    YAML::Node root = YAML::Load(text);
-    if (!root.IsMap())
-      throw InputError(file + ": the case must be a YAML mapping of keys (materials, walls, ...)");
-    return YamlNode(root, "", name);
-  } catch (const YAML::Exception& e) {
-    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
-  }
+  const YAML::Node root = parse_yaml(text, file);
+  if (!root.IsMap())
+    throw InputError(file + ": the case must be a YAML mapping of keys (materials, walls, ...)");
+  return YamlNode(root, "", std::make_shared<const std::string>(file));
 }
 
 bool YamlNode::has(const std::string& key) const {
@@ -85,9 +162,7 @@ void YamlNode::allow_only_keys(std::span<const char* const> allowed) const {
 
 std::string YamlNode::value_text() const {
   if (node_.IsScalar()) return "'" + node_.Scalar() + "'";
-  YAML::Emitter e;
-  e << YAML::Flow << node_;
-  return e.c_str();
+  return flow(node_);
 }
 
 void YamlNode::check(bool ok, const std::string& message) const {
@@ -137,6 +212,14 @@ Vec3 YamlNode::vec3() const {
   return {e[0].number(), e[1].number(), e[2].number()};
 }
 
+Vec3 YamlNode::position() const {
+  const Vec3 p = vec3();
+  check(std::abs(p.x) <= kMaxCoordinate && std::abs(p.y) <= kMaxCoordinate &&
+            std::abs(p.z) <= kMaxCoordinate,
+        "must lie within 1e5 m of the origin in every coordinate");
+  return p;
+}
+
 double YamlNode::number_or(const std::string& key, double fallback) const {
   const auto n = find(key);
   return n ? n->number() : fallback;
@@ -155,9 +238,7 @@ double YamlNode::non_negative() const {
 }
 
 std::string YamlNode::flow_text() const {
-  YAML::Emitter out;
-  out << YAML::Flow << node_;
-  return out.c_str();
+  return flow(node_);
 }
 
 }  // namespace chutewear

@@ -16,8 +16,15 @@
 
 namespace chutewear {
 
-/// The whole content of a text file. Throws InputError "<path>: cannot open ..." if unreadable.
+/// The whole content of a text file. Throws InputError "<path>: ..." if it cannot be opened, is
+/// not a regular file (a device, a folder, a pipe) or is larger than a case file can be (64 MiB).
 std::string read_text_file(const std::string& path);
+
+/// Parses YAML text and refuses what yaml-cpp lets through: a key given twice in one mapping
+/// (at any level; yaml-cpp keeps both and lookups find the first), a key that is not a scalar,
+/// aliases that nest without end. Throws InputError "FILE:LINE: PATH: ..." naming both lines of
+/// a duplicate.
+YAML::Node parse_yaml(const std::string& text, const std::string& file);
 
 /// A YAML node together with the file it came from and its key path ("walls[2].normal").
 /// Reading a value checks its type; range checks go through `check`. All failures throw
@@ -62,6 +69,9 @@ class YamlNode {
   /// The node re-emitted as one line of YAML flow text (to pass a map into generated YAML).
   std::string flow_text() const;
   Vec3 vec3() const;  ///< sequence of 3 finite numbers
+  /// A point [m]: a vec3 within ±1e5 m of the origin (farther, the neighbour grid's cell counts
+  /// overflow; 100 km holds any plant).
+  Vec3 position() const;
   /// Throws "FILE:LINE: PATH: <message>, got <value>" unless `ok`.
   void check(bool ok, const std::string& message) const;
   /// Throws "FILE:LINE: PATH: <message>" (no value echoed).

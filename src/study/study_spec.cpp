@@ -62,8 +62,8 @@ std::vector<std::string> read_values(const YamlNode& node) {
   return values;
 }
 
-// Sets base[key] (a dot path) to the scalar text `value`, creating maps on the way.
-void set_key(YAML::Node base, const std::vector<std::string>& path, const std::string& value,
+// Sets base[key] (a dot path) to `value`, creating maps on the way.
+void set_key(YAML::Node base, const std::vector<std::string>& path, const YAML::Node& value,
              const YamlNode& where) {
   // YAML::Node is a handle: reset() moves it down the tree (operator= would overwrite).
   YAML::Node node = base;
@@ -75,7 +75,7 @@ void set_key(YAML::Node base, const std::vector<std::string>& path, const std::s
     if (!next.IsDefined()) node[path[i]] = YAML::Node(YAML::NodeType::Map);
     node.reset(node[path[i]]);
   }
-  node[path.back()] = YAML::Load(value);
+  node[path.back()] = value;
 }
 
 // Case-name text of a value: letters, digits, '.', '-' and '+' kept, anything else 'x' (the
@@ -102,7 +102,10 @@ Study read_study(const std::string& path) {
   if (base_path.is_relative()) base_path = fs::path(path).parent_path() / base_path;
   base.check(fs::is_regular_file(base_path), "no such file: " + base_path.string());
   s.base = fs::absolute(base_path).lexically_normal().string();
-  const YAML::Node base_yaml = YAML::LoadFile(s.base);
+  // The base is read as strictly as a case: its errors name its file.
+  const YAML::Node base_yaml = parse_yaml(read_text_file(s.base), s.base);
+  if (!base_yaml.IsMap())
+    base.fail("the base case " + s.base + " is not a YAML mapping of keys (materials, walls, ...)");
 
   const YamlNode vary = root["vary"];
   vary.check(vary.is_map(), "must map case keys to their values");
@@ -123,14 +126,9 @@ Study read_study(const std::string& path) {
     if (!labels.insert(p.label).second) p.label = name_text(p.key);
   if (const auto run = root.find("run")) {
     run->allow_only({"threads_per_case", "parallel_cases"});
-    if (const auto t = run->find("threads_per_case")) {
-      s.run.threads_per_case = static_cast<int>(t->count());
-      t->check(s.run.threads_per_case >= 1, "must be ≥ 1");
-    }
-    if (const auto p = run->find("parallel_cases")) {
-      s.run.parallel_cases = static_cast<int>(p->count());
-      p->check(s.run.parallel_cases >= 1, "must be ≥ 1");
-    }
+    // Counts of threads and processes: 1 to 4096 (4294967297 must not wrap to 1).
+    if (const auto t = run->find("threads_per_case")) s.run.threads_per_case = t->count_in(1, 4096);
+    if (const auto p = run->find("parallel_cases")) s.run.parallel_cases = p->count_in(1, 4096);
   }
 
   std::vector<std::size_t> index(s.parameters.size(), 0);
@@ -138,12 +136,13 @@ Study read_study(const std::string& path) {
     YAML::Node doc = YAML::Clone(base_yaml);
     if (const auto fixed = root.find("set"))
       for (const auto& [key, node] : fixed->entries())
-        set_key(doc, split_key(key), node.flow_text(), node);
+        set_key(doc, split_key(key), parse_yaml(node.flow_text(), s.file), node);
     StudyCase sc;
     for (std::size_t k = 0; k < s.parameters.size(); ++k) {
       const StudyParameter& p = s.parameters[k];
       const std::string& v = p.values[index[k]];
-      set_key(doc, split_key(p.key), v, vary);
+      // A scalar node: the value's text cannot turn into keys or a list (`"a: b"` stays text).
+      set_key(doc, split_key(p.key), YAML::Node(v), vary);
       sc.values.push_back(v);
       sc.name += (k ? "_" : "") + p.label + "-" + name_text(v);
     }

@@ -67,5 +67,40 @@ TEST(Fill, RandomFillTooFullIsAnInputError) {
   EXPECT_THROW(generate(f), InputError);
 }
 
+// Issue 20, item 7: a lattice over a huge box is counted as a double, not allocated, and a
+// count reaches only the sites it needs (an int per axis would overflow at 1e12 m).
+TEST(Fill, HugeLatticeIsCountedBeforeAnythingIsPlaced) {
+  LatticeFill f;
+  f.box = {{0, 0, 0}, {1e12, 1e12, 1e12}};
+  f.radius = 0.002;
+  f.spacing = 0.004;
+  EXPECT_GT(lattice_fill_size(f), 1e40);
+  try {
+    generate(f);
+    ADD_FAILURE() << "a 1e12 m lattice was generated";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("more than 2147483647"), std::string::npos) << e.what();
+  }
+  f.count = 5;
+  const auto s = generate(f);
+  ASSERT_EQ(s.size(), 5u);
+  EXPECT_DOUBLE_EQ(s[4].position.x, 0.002 + 4 * 0.004);
+}
+
+// More sphere volume than the densest packing (π/√18 of the box) cannot fit: refused at once,
+// not after 1000 × count attempts (2^31 of them here).
+TEST(Fill, RandomFillBeyondTheDensestPackingIsRefusedAtOnce) {
+  RandomFill f;
+  f.box = {{0, 0, 0}, {0.1, 0.1, 0.1}};
+  f.radius_min = f.radius_max = 0.002;
+  f.count = 2147483648ull;
+  try {
+    generate(f);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("densest packing"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace chutewear
