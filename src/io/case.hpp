@@ -46,6 +46,14 @@ enum class CouplingMode {
 };
 
 /// The chute: which mesh it is, the plate behind it, and how it is coupled (docs/coupling.md).
+/// The duty the chute answer is stated at (summary.json → chute; docs/transfer-chute.md).
+struct ChuteDuty {
+  double hours_per_year = 6000.0;  ///< operating hours per year
+  double throughput = 0.0;         ///< kg/s conveyed; 0: the factories' mass-flow rates
+  double belt_capacity = 0.0;      ///< kg/s the belt can carry; 0: not known
+  double coarse_graining = 1.0;    ///< the lumps' scale factor s (reported only)
+};
+
 struct ChuteSettings {
   std::string mesh;            ///< name of the chute mesh wall
   std::size_t mesh_index = 0;  ///< its index in world.meshes
@@ -56,6 +64,10 @@ struct ChuteSettings {
   std::uint64_t max_iterations = 5;  ///< DEM passes per interval at most
   double relaxation = 1.0;           ///< next guess = guess + relaxation · (FEM − guess)
   double steady_from = -1.0;         ///< s; wear rate fitted from here on (< 0: the second half)
+  /// Stop the run once the wear rate's relative standard error (batch means) is at most this;
+  /// 0: run to end_time (docs/coupling.md, "The answer").
+  double steady_error = 0.0;
+  ChuteDuty duty;  ///< how the chute is used, for the answer in the units of the trade
 };
 
 /// Everything a run needs, in SI units.

@@ -55,7 +55,8 @@ void require_fem_memory(const YamlNode& node, const ChuteFemSpec& fem, const Mes
 }  // namespace
 
 void read_chute(const YamlNode& node, Case& c) {
-  node.allow_only({"mesh", "plate", "liner", "supports", "elements", "coupling", "steady_from"});
+  node.allow_only({"mesh", "plate", "liner", "supports", "elements", "coupling", "steady_from",
+                   "steady_error", "duty"});
   ChuteSettings s;
   const YamlNode mesh = node["mesh"];
   s.mesh = mesh.text();
@@ -91,6 +92,23 @@ void read_chute(const YamlNode& node, Case& c) {
   if (const auto st = node.find("steady_from")) {
     s.steady_from = st->non_negative();
     st->check(s.steady_from < c.end_time, "must be before end_time");
+  }
+  if (const auto st = node.find("steady_error")) {
+    s.steady_error = st->positive();
+    st->check(s.steady_error < 1.0, "must be in (0, 1): the relative standard error wanted");
+  }
+  if (const auto d = node.find("duty")) {
+    d->allow_only({"hours_per_year", "throughput", "belt_capacity", "coarse_graining"});
+    if (const auto v = d->find("hours_per_year")) {
+      s.duty.hours_per_year = v->positive();
+      v->check(s.duty.hours_per_year <= 8766.0, "must be at most 8766 h (a year)");
+    }
+    if (const auto v = d->find("throughput")) s.duty.throughput = v->positive();
+    if (const auto v = d->find("belt_capacity")) s.duty.belt_capacity = v->positive();
+    if (const auto v = d->find("coarse_graining")) {
+      s.duty.coarse_graining = v->positive();
+      v->check(s.duty.coarse_graining >= 1.0, "must be ≥ 1");
+    }
   }
   s.mode = CouplingMode::none;
   if (const auto k = node.find("coupling")) {

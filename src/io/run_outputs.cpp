@@ -45,7 +45,7 @@ const char* kTimeseriesHeader =
 // Per mesh, after the prefix "NAME.".
 const char* kMeshColumns[] = {"wear_volume",       "max_wear_depth", "normal_energy",
                               "tangential_energy", "impacts",        "window_force_x",
-                              "window_force_y",    "window_force_z"};
+                              "window_force_y",    "window_force_z", "p95_wear_depth"};
 
 // The file of another series (mesh_NAME, bodies) written with a particle frame: the same
 // number, another prefix ("particles_00012.vtp" → "bodies_00012.vtp").
@@ -206,7 +206,7 @@ void RunOutputs::write_timeseries_row(const Solver& solver, const World& world,
     force = wall.pose(solver.time()).direction_to_world(force);
     row << ',' << s.wear_volume << ',' << s.max_wear_depth << ',' << s.normal_energy << ','
         << s.tangential_energy << ',' << s.impacts << ',' << force.x << ',' << force.y << ','
-        << force.z;
+        << force.z << ',' << s.p95_wear_depth;
   }
   row << '\n';
   timeseries_ << row.str() << std::flush;

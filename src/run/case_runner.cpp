@@ -44,6 +44,11 @@ TimeStepChoice choose_time_step(const Case& c, Diagnostics& diag) {
 
 namespace {
 
+// A steady wear rate needs at least this much of the window [s] (kMinBatches batches of a few
+// timeseries rows), and is checked for this often [s] after that.
+constexpr double kMinSteadyWindow = 0.3;
+constexpr double kSteadyCheckEvery = 0.1;
+
 // Particles whose sphere reaches into a mesh triangle at t = 0 (candidates with zero skin).
 std::size_t particles_touching_meshes(const World& world) {
   if (world.meshes.empty() || world.particles.size() == 0) return 0;
@@ -209,6 +214,22 @@ nlohmann::json run_case(Case& c, const RunOptions& options, Diagnostics& diag) {
   const auto wall_interval = std::chrono::duration<double>(options.checkpoint_wall_seconds);
 
   bool interrupted = false;
+  // A chute with a steady_error stops once its wear rate is steady: checked on a fixed grid of
+  // times from steady_from + kMinSteadyWindow (the same checks after a resume), at the end of
+  // an accepted coupling interval or after a timeseries row.
+  bool stopped_steady = false;
+  const bool stop_when_steady = c.chute && c.chute->steady_error > 0.0;
+  const double first_steady_check = stop_when_steady ? wear_fit_start(c) + kMinSteadyWindow : 0.0;
+  std::uint64_t steady_checks = 0;
+  auto steady_now = [&](double time) {
+    if (!stop_when_steady) return false;
+    const double next = first_steady_check + static_cast<double>(steady_checks) * kSteadyCheckEvery;
+    if (time < next - 0.5 * dt) return false;
+    steady_checks = 1 + static_cast<std::uint64_t>(
+                            std::floor((time + 0.5 * dt - first_steady_check) / kSteadyCheckEvery));
+    run.out->flush();
+    return fit_chute_wear_rate(c, options.out_dir).steady;
+  };
   auto progress = [&](Clock::time_point now) {
     if (!options.on_progress) return;
     options.on_progress({run.solver->step_count() - first_step, total_steps - first_step,
@@ -231,9 +252,11 @@ nlohmann::json run_case(Case& c, const RunOptions& options, Diagnostics& diag) {
     phases.charge(phases.dem);
     const std::uint64_t s = solver.step_count();
     if (s % trace_every == 0) out.write_trace(solver, c.world);
+    bool row_written = false;
     if (due(solver.time(), c.outputs.timeseries_interval, run.rows_written)) {
       out.write_timeseries_row(solver, c.world, sources.state());
       ++run.rows_written;
+      row_written = true;
     }
     if (due(solver.time(), c.outputs.frame_interval, run.frames_written)) {
       out.write_frame(solver, c.world);
@@ -256,6 +279,14 @@ nlohmann::json run_case(Case& c, const RunOptions& options, Diagnostics& diag) {
       coupling->begin_interval(solver);
       take_snapshot();
       coupling->start_pass(solver, c.world);
+      if (steady_now(solver.time())) {
+        stopped_steady = true;
+        break;
+      }
+    }
+    if (!coupled && row_written && steady_now(solver.time())) {
+      stopped_steady = true;
+      break;
     }
     // A coupled run checkpoints only at an interval start (its snapshot is then current).
     const bool at_snapshot = !coupled || snapshot->solver.steps == solver.step_count();
@@ -296,6 +327,9 @@ nlohmann::json run_case(Case& c, const RunOptions& options, Diagnostics& diag) {
 
   nlohmann::json summary = {
       {"status", interrupted ? "interrupted" : "completed"},
+      {"stopped", interrupted      ? "interrupted"
+                  : stopped_steady ? "steady wear rate"
+                                   : "end_time"},
       {"case_file", c.file},
       {"inputs", c.echo},
       {"time_step", with_unit(dt, "s")},
@@ -322,7 +356,8 @@ nlohmann::json run_case(Case& c, const RunOptions& options, Diagnostics& diag) {
   if (c.chute) {
     out.flush();
     coupling->flush();
-    summary["chute"] = chute_answer(c, solver, options.out_dir, coupling->state(), diag);
+    summary["chute"] =
+        chute_answer(c, solver, options.out_dir, coupling->state(), stopped_steady, diag);
     summary["coupling"] = coupling->summary();
   }
   summary["warnings"] = diag.warnings();

@@ -3,11 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <iomanip>
 #include <sstream>
-#include <vector>
 
-#include "core/error.hpp"
 #include "io/json_units.hpp"
 #include "wear/triangle_fields.hpp"
 
@@ -15,74 +13,65 @@ namespace chutewear {
 
 namespace {
 
-// Least-squares slope of y(t).
-double slope(const std::vector<double>& t, const std::vector<double>& y, std::size_t a,
-             std::size_t b) {
-  const double n = static_cast<double>(b - a);
-  double st = 0, sy = 0, stt = 0, sty = 0;
-  for (std::size_t i = a; i < b; ++i) {
-    st += t[i];
-    sy += y[i];
-    stt += t[i] * t[i];
-    sty += t[i] * y[i];
-  }
-  const double d = n * stt - st * st;
-  return d > 0.0 ? (n * sty - st * sy) / d : 0.0;
+constexpr double kMetresPerSecondToMmPerHour = 1000.0 * 3600.0;
+constexpr double kHoursPerCalendarYear = 8766.0;
+
+// The chute's throughput [kg/s]: the duty's, or the factories' mass-flow rates.
+double throughput_of(const Case& c) {
+  if (c.chute->duty.throughput > 0.0) return c.chute->duty.throughput;
+  double q = 0.0;
+  for (const FactorySpec& f : c.factories) q += f.mass_rate.value_or(0.0);
+  return q;
 }
 
-constexpr double kMetresPerSecondToMmPerHour = 1000.0 * 3600.0;
+// A wear rate [m/s] in the units of the trade at the duty.
+nlohmann::json rate_json(const RateEstimate& r, const ChuteDuty& duty, double throughput,
+                         double liner) {
+  const double mm_h = r.value * kMetresPerSecondToMmPerHour;
+  const double se_h = r.std_error * kMetresPerSecondToMmPerHour;
+  nlohmann::json j = {{"mm_per_hour", mm_h},
+                      {"mm_per_hour_std_error", se_h},
+                      {"relative_std_error", r.relative_error()},
+                      {"mm_per_year", mm_h * duty.hours_per_year},
+                      {"mm_per_year_std_error", se_h * duty.hours_per_year}};
+  // Tonnes conveyed per operating hour: throughput [kg/s] · 3.6.
+  if (throughput > 0.0) j["mm_per_million_tonnes"] = mm_h / (throughput * 3.6) * 1e6;
+  if (liner > 0.0 && mm_h > 0.0) {
+    const double hours = 1000.0 * liner / mm_h;
+    j["liner_life_hours"] = hours;
+    j["liner_life_years"] = hours / duty.hours_per_year;
+    // ±1 standard error of the rate, as a range of lives.
+    if (se_h < mm_h)
+      j["liner_life_hours_range"] = {1000.0 * liner / (mm_h + se_h),
+                                     1000.0 * liner / (mm_h - se_h)};
+  }
+  return j;
+}
 
 }  // namespace
 
-WearRateFit fit_wear_rate(const std::string& out_dir, const std::string& mesh, double area,
-                          double steady_from) {
-  const std::string path = out_dir + "/timeseries.csv";
-  std::ifstream in(path);
-  if (!in) throw RunError(path + ": cannot read it back for the wear rate");
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  for (std::stringstream ss(line); std::getline(ss, line, ',');) header.push_back(line);
-  auto column = [&](const std::string& name) {
-    const auto it = std::find(header.begin(), header.end(), name);
-    if (it == header.end()) throw RunError(path + ": no column " + name);
-    return static_cast<std::size_t>(it - header.begin());
-  };
-  const std::size_t ct = column("time"), cd = column(mesh + ".max_wear_depth"),
-                    cv = column(mesh + ".wear_volume");
-  std::vector<double> t, depth, mean_depth;
-  while (std::getline(in, line)) {
-    std::vector<double> row;
-    for (std::stringstream ss(line); std::getline(ss, line, ',');)
-      row.push_back(std::strtod(line.c_str(), nullptr));
-    if (row.size() < header.size() || row[ct] < steady_from) continue;
-    t.push_back(row[ct]);
-    depth.push_back(row[cd]);
-    mean_depth.push_back(row[cv] / area);
-  }
-  WearRateFit fit;
-  fit.rows = t.size();
-  if (t.size() < 2) return fit;
-  fit.t0 = t.front();
-  fit.t1 = t.back();
-  fit.rate = slope(t, depth, 0, t.size());
-  fit.mean_rate = slope(t, mean_depth, 0, t.size());
-  if (t.size() >= 5) {
-    const std::size_t h = t.size() / 2;
-    const double first = slope(t, depth, 0, h + 1), second = slope(t, depth, h, t.size());
-    fit.steady = fit.rate > 0.0 && std::abs(first - second) <= 0.25 * fit.rate;
-  }
-  return fit;
+double wear_fit_start(const Case& c) {
+  return c.chute->steady_from >= 0.0 ? c.chute->steady_from : 0.5 * c.end_time;
+}
+
+double wear_fit_tolerance(const Case& c) {
+  return c.chute->steady_error > 0.0 ? c.chute->steady_error : 0.15;
+}
+
+WearRateFit fit_chute_wear_rate(const Case& c, const std::string& out_dir) {
+  const MeshWall& wall = c.world.meshes[c.chute->mesh_index];
+  return fit_wear_rate(out_dir, wall.name(), wall.mesh().total_area(), wear_fit_start(c),
+                       wear_fit_tolerance(c));
 }
 
 nlohmann::json chute_answer(const Case& c, const Solver& solver, const std::string& out_dir,
-                            const CouplingState& coupling, Diagnostics& diag) {
+                            const CouplingState& coupling, bool stopped_steady, Diagnostics& diag) {
   const ChuteSettings& s = *c.chute;
   const MeshWall& wall = c.world.meshes[s.mesh_index];
   const MeshTotals m = totals(solver.mesh_fields(s.mesh_index), wall.mesh());
   const double area = wall.mesh().total_area();
-  const double steady_from = s.steady_from >= 0.0 ? s.steady_from : 0.5 * c.end_time;
-  const WearRateFit fit = fit_wear_rate(out_dir, wall.name(), area, steady_from);
+  const WearRateFit fit = fit_chute_wear_rate(c, out_dir);
+  const double throughput = throughput_of(c);
   // Mean pressure: the run-averaged normal force over the chute area.
   Vec3 n{};
   for (std::size_t t = 0; t < wall.mesh().num_triangles(); ++t) {
@@ -91,43 +80,77 @@ nlohmann::json chute_answer(const Case& c, const Solver& solver, const std::stri
   }
   n = n / norm(n);
   const double mean_pressure = std::abs(dot(m.mean_force, n)) / area;
+  const double liner = s.fem.liner_thickness;
 
-  nlohmann::json life = {{"unit", "h"},
-                         {"assumptions",
-                          {"the steady wear rate of the fitted window goes on unchanged",
-                           "the deepest point wears through first; depth = Archard volume / "
-                           "triangle area (uniform over a triangle)",
-                           "the geometry is not updated as the liner wears",
-                           "continuous operation at the simulated feed rate and belt speed",
-                           "Archard coefficient W of the particle-liner pair as given"}}};
-  if (s.fem.liner_thickness > 0.0 && fit.rate > 0.0)
-    life["value"] = s.fem.liner_thickness / fit.rate / 3600.0;
-  else
-    life["value"] = nullptr;
   if (!fit.steady) {
     std::ostringstream msg;
-    msg << c.file << ": the run is too short for a steady wear rate (" << fit.rows
-        << " timeseries rows from t = " << steady_from
-        << " s; the two halves of the window disagree by more than 25 %); the wear rate and "
-           "liner life are indicative only — run longer or lower chute.steady_from";
+    msg << std::setprecision(3) << c.file << ": the wear rate is not steady: " << fit.batches
+        << " batches from t = " << wear_fit_start(c) << " s, relative standard error "
+        << 100.0 * fit.max_depth.relative_error() << " % (deepest point) and "
+        << 100.0 * fit.mean_depth.relative_error() << " % (mean) against "
+        << 100.0 * wear_fit_tolerance(c)
+        << " % wanted, or a trend between the window's halves; the wear rate and liner life "
+           "are indicative only — give a longer end_time";
     diag.warn(msg.str());
   }
   if (m.wear_volume <= 0.0)
     diag.warn(c.file + ": no wear on the chute: no particle reached it with the case as given");
+  if (s.duty.belt_capacity > 0.0 && throughput > s.duty.belt_capacity) {
+    std::ostringstream msg;
+    msg << std::setprecision(4) << c.file << ": the throughput " << throughput * 3.6
+        << " t/h exceeds the belt's capacity " << s.duty.belt_capacity * 3.6
+        << " t/h (ISO 5048 cross-section): the bed spills over the belt edges on a real belt";
+    diag.warn(msg.str());
+  }
+
+  nlohmann::json life = {
+      {"unit", "h"},
+      {"of", "deepest point"},
+      {"assumptions",
+       {"the steady wear rate of the fitted window goes on unchanged",
+        "depth = Archard volume / triangle area (uniform over a triangle)",
+        "the geometry is not updated as the liner wears",
+        "operation at the stated throughput and belt speed for duty.hours_per_year a year",
+        "Archard coefficient W of the particle-liner pair as given (docs/materials.md)"}}};
+  life["value"] = liner > 0.0 && fit.max_depth.value > 0.0
+                      ? nlohmann::json(liner / fit.max_depth.value / 3600.0)
+                      : nlohmann::json(nullptr);
+  if (life["value"].is_number())
+    life["years"] = life["value"].get<double>() / s.duty.hours_per_year;
   return {{"mesh", wall.name()},
           {"area", with_unit(area, "m^2")},
-          {"liner_thickness", with_unit(s.fem.liner_thickness, "m")},
+          {"liner_thickness", with_unit(liner, "m")},
+          {"throughput", {{"value", throughput * 3.6}, {"unit", "t/h"}, {"kg_per_s", throughput}}},
+          {"belt_capacity", s.duty.belt_capacity > 0.0
+                                ? nlohmann::json{{"value", s.duty.belt_capacity * 3.6},
+                                                 {"unit", "t/h"},
+                                                 {"kg_per_s", s.duty.belt_capacity}}
+                                : nlohmann::json(nullptr)},
+          {"coarse_graining", s.duty.coarse_graining},
+          {"duty",
+           {{"hours_per_year", s.duty.hours_per_year},
+            {"calendar_hours_per_year", kHoursPerCalendarYear}}},
           {"wear_volume", with_unit(m.wear_volume, "m^3")},
           {"max_wear_depth", with_unit(m.max_wear_depth, "m")},
+          {"p95_wear_depth", with_unit(m.p95_wear_depth, "m")},
           {"mean_wear_depth", with_unit(m.wear_volume / area, "m")},
           {"wear_rate",
-           {{"value", fit.rate * kMetresPerSecondToMmPerHour},
+           {{"value", fit.max_depth.value * kMetresPerSecondToMmPerHour},
             {"unit", "mm/h"},
             {"of", "max depth"},
+            {"std_error", fit.max_depth.std_error * kMetresPerSecondToMmPerHour},
             {"steady", fit.steady},
+            {"stopped_when_steady", stopped_steady},
+            {"method", "batch means of the depth increments"},
+            {"tolerance", wear_fit_tolerance(c)},
             {"window", {fit.t0, fit.t1}},
-            {"rows", fit.rows}}},
-          {"mean_wear_rate", with_unit(fit.mean_rate * kMetresPerSecondToMmPerHour, "mm/h")},
+            {"rows", fit.rows},
+            {"batches", fit.batches}}},
+          {"mean_wear_rate", with_unit(fit.mean_depth.value * kMetresPerSecondToMmPerHour, "mm/h")},
+          {"wear",
+           {{"deepest_point", rate_json(fit.max_depth, s.duty, throughput, liner)},
+            {"p95_of_area", rate_json(fit.p95_depth, s.duty, throughput, liner)},
+            {"mean", rate_json(fit.mean_depth, s.duty, throughput, liner)}}},
           {"normal_energy", with_unit(m.normal_energy, "J")},
           {"tangential_energy", with_unit(m.tangential_energy, "J")},
           {"mean_pressure", with_unit(mean_pressure, "Pa")},

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// The answer for the chute designer: wear, wear rate, loads, deformation and the liner life
-// (the "chute" block of summary.json, docs/coupling.md).
+// The answer for the chute designer: wear, wear rate in the units of the trade (mm/h, mm per
+// year at the duty, mm per million tonnes), loads, deformation and the liner life (the "chute"
+// block of summary.json, docs/transfer-chute.md).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -10,27 +11,23 @@
 #include "dem/solver.hpp"
 #include "io/case.hpp"
 #include "io/checkpoint.hpp"
+#include "run/wear_rate_fit.hpp"
 
 namespace chutewear {
 
-/// A straight-line fit of the chute's maximum wear depth against time over the steady part of
-/// the run.
-struct WearRateFit {
-  double rate = 0.0;          ///< m/s, slope of max depth
-  double mean_rate = 0.0;     ///< m/s, slope of the mean depth (volume / area)
-  double t0 = 0.0, t1 = 0.0;  ///< s, the window fitted
-  std::size_t rows = 0;       ///< timeseries rows in the window
-  bool steady = false;        ///< ≥ 5 rows and the two halves' slopes within 25 % of each other
-};
+/// When the chute's wear rate is fitted from: the chute block's steady_from, or the second half.
+double wear_fit_start(const Case& c);
+/// The relative standard error a steady wear rate may have: the chute's steady_error, or 0.15
+/// for a run that does not stop at a steady rate.
+double wear_fit_tolerance(const Case& c);
 
-/// Fits the rate from timeseries.csv of `out_dir` (columns time, MESH.max_wear_depth,
-/// MESH.wear_volume) over t ≥ steady_from. Throws RunError when the file cannot be read.
-WearRateFit fit_wear_rate(const std::string& out_dir, const std::string& mesh, double area,
-                          double steady_from);
+/// Fits the chute's wear rate from the run's timeseries so far (run/wear_rate_fit.hpp).
+WearRateFit fit_chute_wear_rate(const Case& c, const std::string& out_dir);
 
 /// The "chute" block of summary.json; adds warnings to `diag` (too short for a steady rate, no
-/// wear). `coupling` carries the maximum displacement and von Mises stress.
+/// wear, a throughput above the belt's capacity). `coupling` carries the maximum displacement
+/// and von Mises stress; `stopped_steady` says whether the run ended at a steady rate.
 nlohmann::json chute_answer(const Case& c, const Solver& solver, const std::string& out_dir,
-                            const CouplingState& coupling, Diagnostics& diag);
+                            const CouplingState& coupling, bool stopped_steady, Diagnostics& diag);
 
 }  // namespace chutewear

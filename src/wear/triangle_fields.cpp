@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <utility>
 
 namespace chutewear {
 
@@ -58,6 +60,24 @@ Traction traction(const Vec3& force, const Vec3& normal, double area) {
   return {std::abs(fn) / area, norm(force - fn * normal) / area};
 }
 
+double area_percentile_depth(const TriangleFields& f, const TriangleMesh& mesh, double q) {
+  std::vector<std::pair<double, double>> depth_area(f.size());
+  double total = 0.0;
+  for (std::size_t t = 0; t < f.size(); ++t) {
+    const double a = mesh.area(TriangleId(t));
+    depth_area[t] = {f.wear_volume[t] / a, a};
+    total += a;
+  }
+  // Deepest first; the depth at which the area counted reaches (1 − q) of the whole.
+  std::sort(depth_area.begin(), depth_area.end(), std::greater<>());
+  double above = 0.0;
+  for (const auto& [depth, area] : depth_area) {
+    above += area;
+    if (above >= (1.0 - q) * total) return depth;
+  }
+  return 0.0;
+}
+
 MeshTotals totals(const TriangleFields& f, const TriangleMesh& mesh) {
   MeshTotals s;
   Vec3 impulse;
@@ -76,6 +96,7 @@ MeshTotals totals(const TriangleFields& f, const TriangleMesh& mesh) {
     s.impacts += f.impacts[t];
   }
   if (f.elapsed > 0.0) s.mean_force = impulse / f.elapsed;
+  s.p95_wear_depth = area_percentile_depth(f, mesh, 0.95);
   return s;
 }
 

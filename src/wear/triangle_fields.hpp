@@ -75,6 +75,7 @@ Traction traction(const Vec3& force, const Vec3& normal, double area);
 struct MeshTotals {
   double wear_volume = 0.0;        ///< m³
   double max_wear_depth = 0.0;     ///< m
+  double p95_wear_depth = 0.0;     ///< m, exceeded on 5 % of the mesh area
   double normal_energy = 0.0;      ///< J
   double tangential_energy = 0.0;  ///< J
   double peak_pressure = 0.0;      ///< Pa
@@ -82,6 +83,9 @@ struct MeshTotals {
   Vec3 mean_force;                 ///< run-averaged total force on the mesh [N], body frame
   std::uint64_t impacts = 0;
 };
+/// The wear depth exceeded on the share 1 − q of the mesh area (q = 0.95: the 95th area
+/// percentile), depth = volume / area per triangle [m].
+double area_percentile_depth(const TriangleFields& f, const TriangleMesh& mesh, double q);
 /// Sums in triangle order.
 MeshTotals totals(const TriangleFields& f, const TriangleMesh& mesh);
 

@@ -23,18 +23,23 @@ DEFAULT_CASE = os.path.join(ROOT, "cases", "transfer-chute", "case.yaml")
 GOLDEN = os.path.join(HERE, "golden", "transfer_chute_short.json")
 
 
-def shortened(text):
-    """The bundled default with a 2 m/s belt that is long enough to bring the lumps to its speed,
-    a 0.5 m drop and a third of the feed, ending 0.3 s after the stream reached the chute."""
-    edits = [(r"speed: 3\.0", "speed: 2.0"), (r"length: 1\.0, shape", "length: 0.8, shape"),
-             (r"mass_flow_rate: 0\.03", "mass_flow_rate: 0.01"),
-             (r"drop_height: 1\.0 ", "drop_height: 0.5 "),
-             (r"end_time: 2\.0", "end_time: 1.4"),
-             (r"liner_thickness: 0\.010", "liner_thickness: 0.010\n  steady_from: 1.15")]
-    for pattern, new in edits:
-        text, n = re.subn(pattern, new, text)
-        assert n == 1, pattern
-    return text
+# The paper's hopper rig at a small feed (the scenario's `feed.inlet: hopper`), short enough for
+# CI: a 2 m/s belt long enough to bring the lumps to its speed, a 0.5 m drop, 0.01 kg/s of
+# unscaled coal lumps, ending 0.25 s after the stream reached the chute.
+SHORT_HOPPER = """scenario: transfer_chute
+name: transfer-chute
+material: coal
+belt: {width: 0.4, speed: 2.0, length: 0.8, shape: troughed, trough_angle: 20,
+       pulley_diameter: 0.25}
+feed: {inlet: hopper, mass_flow_rate: 0.01, seed: 1}
+coarse_graining: {factor: 1}
+chute: {angle: 30, drop_height: 0.5, length: 1.0, width: 0.6, triangle_size: 0.025,
+        plate_thickness: 0.008, liner_thickness: 0.010, supports: clamped_edges,
+        steady_from: 1.15}
+coupling: {mode: two_way, interval: 0.05, tolerance: 0.05, max_iterations: 4}
+end_time: 1.4
+outputs: {every: 0.05}
+"""
 
 
 def write_case(d, text, name="case.yaml"):
@@ -55,8 +60,7 @@ class TransferChute(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.tmp = tempfile.TemporaryDirectory()
-        with open(DEFAULT_CASE) as f:
-            cls.text = shortened(f.read())
+        cls.text = SHORT_HOPPER
         cls.case = write_case(cls.tmp.name, cls.text)
         cls.out = os.path.join(cls.tmp.name, "whole")
         started = time.time()
@@ -181,8 +185,7 @@ class TransferChute(unittest.TestCase):
 
 class KillAndResume(unittest.TestCase):
     def test_kill_9_then_resume_gives_the_same_results(self):
-        with open(DEFAULT_CASE) as f:
-            text = shortened(f.read()).replace("end_time: 1.4", "end_time: 1.2")
+        text = SHORT_HOPPER.replace("end_time: 1.4", "end_time: 1.2")
         with tempfile.TemporaryDirectory() as d:
             case = write_case(d, text)
             whole, parts = os.path.join(d, "whole"), os.path.join(d, "parts")
@@ -220,6 +223,163 @@ class KillAndResume(unittest.TestCase):
             for key in ("chute", "coupling", "mass_balance", "meshes", "steps"):
                 self.assertEqual(sa[key], sb[key], key)
             self.assertGreater(sb["resumed_from_step"], 0)
+
+
+def default_text(**edits):
+    """The bundled default case with `key: value` lines replaced (each must match once)."""
+    with open(DEFAULT_CASE) as f:
+        text = f.read()
+    for pattern, new in edits.items():
+        text, n = re.subn(pattern, new, text)
+        assert n == 1, pattern
+    return text
+
+
+class RealThroughput(unittest.TestCase):
+    """The bundled default at the belt's design flow (80 % of its ISO 5048 capacity through the
+    belt-bed inlet), made cheap for CI with coarser lumps (s = 5) and a shorter budget: the
+    throughput arrives on the chute, the bed on the belt carries it at belt speed, and the
+    answer is stated in the units of the trade."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        text = default_text(**{r"factor: auto": "factor: 5", r"end_time: 3\.0": "end_time: 1.9",
+                               r"steady_error: 0\.1 ": "steady_error: 0.3 "})
+        cls.case = write_case(cls.tmp.name, text)
+        cls.out = os.path.join(cls.tmp.name, "out")
+        cls.result = run("run", cls.case, "--out", cls.out, "--quiet", "--threads", "2",
+                         timeout=1200)
+        if cls.result.returncode == 0:
+            with open(os.path.join(cls.out, "summary.json")) as f:
+                cls.summary = json.load(f)
+            cls.rows = read_rows(os.path.join(cls.out, "timeseries.csv"))
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def setUp(self):
+        self.assertEqual(self.result.returncode, 0, self.result.stderr)
+
+    def test_feeds_eighty_percent_of_the_belt_capacity(self):
+        c = self.summary["chute"]
+        self.assertAlmostEqual(c["belt_capacity"]["value"], 104.7, delta=0.1)
+        self.assertAlmostEqual(c["throughput"]["value"], 0.8 * c["belt_capacity"]["value"],
+                               delta=1e-9)
+        self.assertEqual(c["coarse_graining"], 5)
+        # The factory keeps up: fed mass = rate × time within one insertion event (10 ms).
+        q = c["throughput"]["kg_per_s"]
+        t, fed = float(self.rows[-1]["time"]), float(self.rows[-1]["fed_mass"])
+        self.assertAlmostEqual(fed, q * t, delta=0.01 * q + 1e-3 * q * t)
+
+    def test_the_flow_over_the_chute_is_the_throughput(self):
+        """Over the last 0.3 s the exit removes mass at the fed rate: the stream passes the
+        chute without piling up. 10 %: a few hundred lumps leave in that time (counting noise
+        ~5 %) and the bed on the chute still thickens slightly."""
+        q = self.summary["chute"]["throughput"]["kg_per_s"]
+        last = [r for r in self.rows if float(r["time"]) >= float(self.rows[-1]["time"]) - 0.3]
+        span = float(last[-1]["time"]) - float(last[0]["time"])
+        removed = (float(last[-1]["removed_mass"]) - float(last[0]["removed_mass"])) / span
+        self.assertAlmostEqual(removed, q, delta=0.1 * q)
+
+    def test_answer_in_the_units_of_the_trade(self):
+        c = self.summary["chute"]
+        hours = c["duty"]["hours_per_year"]
+        self.assertEqual(hours, 6000)
+        for where in ("deepest_point", "p95_of_area", "mean"):
+            w = c["wear"][where]
+            self.assertGreater(w["mm_per_hour"], 0.0, where)
+            self.assertAlmostEqual(w["mm_per_year"], w["mm_per_hour"] * hours,
+                                   delta=1e-9 * w["mm_per_year"])
+            self.assertAlmostEqual(w["mm_per_million_tonnes"],
+                                   w["mm_per_hour"] / c["throughput"]["value"] * 1e6,
+                                   delta=1e-9 * w["mm_per_million_tonnes"])
+            self.assertAlmostEqual(w["liner_life_hours"], 10.0 / w["mm_per_hour"],
+                                   delta=1e-9 * w["liner_life_hours"])
+            self.assertGreater(w["mm_per_hour_std_error"], 0.0)
+        deep, p95, mean = (c["wear"][k]["mm_per_hour"] for k in
+                           ("deepest_point", "p95_of_area", "mean"))
+        self.assertGreaterEqual(deep, p95)
+        self.assertGreater(p95, mean)
+        self.assertGreaterEqual(c["wear_rate"]["batches"], 6)
+        with open(os.path.join(self.out, "report", "index.html")) as f:
+            page = f.read()
+        self.assertLess(page.index('id="answer"'), page.index('id="key-numbers"'))
+        self.assertIn("mm/year", page)
+
+
+class ScenarioInput(unittest.TestCase):
+    """Bad throughput, upscaling and material input: exit 2, the user's file, key and value in
+    the message, and nothing written."""
+
+    def check_refused(self, text, *needles):
+        with tempfile.TemporaryDirectory() as d:
+            case = write_case(d, text)
+            out = os.path.join(d, "out")
+            r = run("run", case, "--out", out, "--quiet")
+            self.assertEqual(r.returncode, 2, r.stderr)
+            self.assertIn(case, r.stderr)
+            self.assertNotIn("expanded scenario", r.stderr)
+            for needle in needles:
+                self.assertIn(needle, r.stderr)
+            self.assertFalse(os.path.exists(out), "an output folder was written")
+
+    def test_scale_factor_below_one(self):
+        self.check_refused(default_text(**{r"factor: auto": "factor: 0.5"}),
+                           "coarse_graining.factor", "0.5")
+
+    def test_scale_factor_making_lumps_too_large_for_the_belt(self):
+        self.check_refused(default_text(**{r"factor: auto": "factor: 9"}),
+                           "coarse_graining.factor", "1/8 of the belt")
+
+    def test_throughput_above_twice_the_capacity(self):
+        self.check_refused(default_text(**{r"fill: 0\.8": "throughput: 250 t/h"}), "feed",
+                           "more than twice the belt's capacity", "104.7 t/h")
+
+    def test_throughput_without_a_unit(self):
+        self.check_refused(default_text(**{r"fill: 0\.8": "throughput: 84"}),
+                           "feed.throughput", "t/h or kg/s")
+
+    def test_custom_material_without_a_shape_points_at_the_users_key(self):
+        text = default_text(**{r"material: coal": "material: {name: ore, density: 3000, "
+                               "shear_modulus: 1.0e6, poisson_ratio: 0.3, restitution: 0.3, "
+                               "sliding_friction: 0.5, rolling_friction: 0.02, "
+                               "wall_sliding_friction: 0.4, wall_rolling_friction: 0.02, "
+                               "archard_coefficient: 1.0e-15}"})
+        self.check_refused(text, "material", "particle: {radius: R}")
+
+    def test_injected_coupling_mode_is_refused(self):
+        self.check_refused(default_text(**{r"mode: two_way": 'mode: "two_way, interval: -1"'}),
+                           "coupling.mode", "two_way, one_way or none")
+
+    def test_check_reports_the_capacity_and_the_scale(self):
+        with tempfile.TemporaryDirectory() as d:
+            r = run("check", write_case(d, default_text()))
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("capacity 104.7 t/h", r.stdout + r.stderr)
+
+
+class CustomMaterial(unittest.TestCase):
+    def test_the_bundled_custom_material_case_runs(self):
+        """cases/transfer-chute-custom: a material given value by value, spheres, one-way
+        coupling; shortened to the stream's first contact with the chute."""
+        path = os.path.join(ROOT, "cases", "transfer-chute-custom", "case.yaml")
+        with open(path) as f:
+            text = f.read().replace("end_time: 2.5", "end_time: 1.2").replace(
+                "steady_error: 0.15", "steady_from: 0.85")
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "out")
+            r = run("run", write_case(d, text), "--out", out, "--quiet", "--no-report",
+                    timeout=900)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(os.path.join(out, "case_expanded.yaml")) as f:
+                expanded = f.read()
+            self.assertIn("materials: [ore, steel]", expanded)
+            with open(os.path.join(out, "summary.json")) as f:
+                summary = json.load(f)
+            self.assertAlmostEqual(summary["chute"]["throughput"]["value"], 60.0, delta=1e-9)
+            self.assertGreater(summary["chute"]["normal_energy"]["value"], 0.0)
 
 
 class MomentumFlux(unittest.TestCase):

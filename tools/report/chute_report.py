@@ -533,6 +533,55 @@ def particles_note(mass, key):
     return f"{count_html(mass[key])} particles" if key in mass else ""
 
 
+def answer_rows(wear, duty):
+    """Rows of the answer table: one per place (deepest point, 95 % of the area, mean)."""
+    rows = []
+    for key, label in (("deepest_point", "Deepest point"),
+                       ("p95_of_area", "95 % of the chute area"),
+                       ("mean", "Mean over the chute")):
+        w = wear.get(key)
+        if not isinstance(w, dict):
+            continue
+        life = ("not estimated" if "liner_life_hours" not in w else
+                f"{format_number(w['liner_life_hours'])} h = "
+                f"{format_number(w['liner_life_years'])} years")
+        rows.append((label,
+                     f"{format_number(w['mm_per_year'])} ± "
+                     f"{format_number(w['mm_per_year_std_error'])} mm/year",
+                     f"{format_number(w['mm_per_hour'])} mm/h; "
+                     + (f"{format_number(w['mm_per_million_tonnes'])} mm per Mt; "
+                        if "mm_per_million_tonnes" in w else "")
+                     + f"liner life {life}"))
+    return rows
+
+
+def answer_section(summary):
+    """The headline: the chute's wear in mm per year at the duty, and the liner life."""
+    chute = chute_numbers(summary)
+    wear = chute.get("wear")
+    if not isinstance(wear, dict):
+        return ""
+    duty = chute.get("duty") or {}
+    throughput = chute.get("throughput") or {}
+    capacity = chute.get("belt_capacity")
+    rate = chute.get("wear_rate") or {}
+    head = [f"<strong>{format_number(throughput.get('value', 0))} t/h</strong>"]
+    if isinstance(capacity, dict) and capacity.get("value"):
+        head.append(f"{100 * throughput.get('value', 0) / capacity['value']:.0f} % of the "
+                    f"belt's capacity {format_number(capacity['value'])} t/h")
+    head.append(f"{format_number(duty.get('hours_per_year', 0))} operating hours a year")
+    head.append(f"lumps upscaled {format_number(chute.get('coarse_graining', 1))}×")
+    state = ("steady" if rate.get("steady") else "<strong>not steady</strong>")
+    window = rate.get("window") or [0, 0]
+    note = (f"Wear rate {state}: batch means over t = {window[0]:g}–{window[1]:g} s "
+            f"({count_html(rate.get('batches'))} batches), ± one standard error"
+            + ("; the run stopped once it was steady" if rate.get("stopped_when_steady")
+               else "") + ".")
+    body = ("<p>" + " · ".join(head) + "</p>\n" + table_html(answer_rows(wear, duty))
+            + f"\n<p class=\"meta\">{note}</p>")
+    return section_html("answer", "Wear of this chute at this throughput", body)
+
+
 def key_numbers_section(summary):
     """The table of the run's key numbers, and the liner-life assumptions."""
     chute = chute_numbers(summary)
@@ -876,6 +925,7 @@ def write_report(results, out):
     vtkObject.GlobalWarningDisplayOff()
     maps, frame = chute_maps_section(results, folder, summary)
     sections = [
+        answer_section(summary),
         warnings_section([str(w) for w in summary.get("warnings") or []],
                          report_checks(summary, series, coupling)),
         key_numbers_section(summary),
