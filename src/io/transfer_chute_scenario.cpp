@@ -29,7 +29,7 @@ constexpr double kBedSolidFraction = 850.0 / 1500.0;
 // Sub-sphere steps per second of wall time on 2 cores for clump flows on the chute, measured on
 // the default case (docs/performance.md, "The transfer chute default case"); the automatic
 // coarse-graining factor uses it to keep the run within its budget.
-constexpr double kParticleStepsPerSecond = 10e6;
+constexpr double kParticleStepsPerSecond = 5e6;
 // A lump may be at most this share of the belt's usable width and of the chute's width: a
 // coarser bed has too few lumps across to form a trough profile or a sliding layer.
 constexpr double kMaxLumpShareOfWidth = 1.0 / 8.0;

@@ -257,8 +257,8 @@ class Resume(unittest.TestCase):
 
 
 # Bundled cases too long for this test, each run shortened by its own test module.
-SHORTENED_ELSEWHERE = {"transfer-chute": "test_cli_transfer_chute",
-                       "transfer-chute-custom": "test_cli_transfer_chute",
+SHORTENED_ELSEWHERE = {"transfer-chute": "test_cli_throughput",
+                       "transfer-chute-custom": "test_cli_throughput",
                        "disc-tester": "test_cli_calibration", "wear-tester": "test_cli_calibration",
                        "upscaling-slice": "test_upscaling"}
 
