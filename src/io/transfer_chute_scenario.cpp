@@ -5,6 +5,7 @@
 #include <cmath>
 #include <iomanip>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "dem/clump_template.hpp"
@@ -38,44 +39,22 @@ constexpr double kInletFallSpeed = 1.5;
 // The time-step rule the expanded case uses (docs/case-format.md, time_step).
 constexpr double kRayleighFraction = 0.15;
 
-// The particle shape at scale s: a preset clump's sub-spheres, or one sphere.
+// The particle at scale s: a preset clump's template scaled (dem/clump_template.hpp), or a
+// sphere.
 struct Lump {
-  std::vector<SubSphere> spheres;
+  std::size_t spheres = 1;       ///< sub-spheres
   double volume = 0.0;           ///< m³
   double bounding_radius = 0.0;  ///< m
   double smallest_radius = 0.0;  ///< m, of the sub-spheres
 };
 
-// The lump at s = 1: the preset clump's sub-spheres in its principal frame, or one sphere.
-Lump base_lump(const TransferChuteParams& p) {
-  Lump l;
-  if (!p.clump.empty()) {
-    const BulkMaterialPreset preset = bulk_material_preset(p.clump);
-    const ClumpTemplate t = make_clump_template("lump", preset.shape, InertiaOptions{});
-    l.spheres = t.spheres;
-    l.volume = t.volume;
-    l.bounding_radius = t.bounding_radius;
-  } else {
-    const double r = p.sphere_radius;
-    l.spheres = {{{0.0, 0.0, 0.0}, r}};
-    l.volume = 4.0 / 3.0 * std::numbers::pi * r * r * r;
-    l.bounding_radius = r;
+Lump lump_at(const TransferChuteParams& p, const std::optional<ClumpTemplate>& clump, double s) {
+  if (clump) {
+    const ClumpTemplate t = scaled_clump_template(*clump, s);
+    return {t.spheres.size(), t.volume, t.bounding_radius, t.min_sub_radius};
   }
-  l.smallest_radius = l.spheres.front().radius;
-  for (const SubSphere& b : l.spheres) l.smallest_radius = std::min(l.smallest_radius, b.radius);
-  return l;
-}
-
-// The lump scaled by s: lengths × s, volume × s³ (mass and inertia follow exactly).
-Lump scaled(Lump l, double s) {
-  for (SubSphere& b : l.spheres) {
-    b.centre *= s;
-    b.radius *= s;
-  }
-  l.volume *= s * s * s;
-  l.bounding_radius *= s;
-  l.smallest_radius *= s;
-  return l;
+  const double r = p.sphere_radius * s;
+  return {1, 4.0 / 3.0 * std::numbers::pi * r * r * r, r, r};
 }
 
 // The particle material's constants the scenario needs.
@@ -195,11 +174,13 @@ std::string expand_scenario(const YamlNode& root) {
   // the smallest of a ladder of factors whose estimated run fits the wall-time budget.
   const double usable = loading.usable_width;
   const double max_lump = kMaxLumpShareOfWidth * std::min(usable, p.chute_width);
-  const Lump unit_lump = base_lump(p);
+  std::optional<ClumpTemplate> clump;
+  if (!p.clump.empty())
+    clump = make_clump_template("lump", bulk_material_preset(p.clump).shape, InertiaOptions{});
   auto cost = [&](double s) {
-    const Lump l = scaled(unit_lump, s);
+    const Lump l = lump_at(p, clump, s);
     const double in_domain = throughput * g.residence / (bulk.density * l.volume) *
-                             static_cast<double>(l.spheres.size());
+                             static_cast<double>(l.spheres);
     const double steps =
         std::min(p.end_time, g.steady_from + 1.0) / time_step(bulk, l.smallest_radius);
     return in_domain * steps / kParticleStepsPerSecond;
@@ -211,11 +192,11 @@ std::string expand_scenario(const YamlNode& root) {
          {1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 6.0, 7.0, 8.0, 10.0, 12.0}) {
       s = f;
       if (cost(f) <= p.wall_time_budget ||
-          2.0 * scaled(unit_lump, f * 1.2).bounding_radius > max_lump)
+          2.0 * lump_at(p, clump, f * 1.2).bounding_radius > max_lump)
         break;
     }
   }
-  const Lump lump = scaled(unit_lump, s);
+  const Lump lump = lump_at(p, clump, s);
   if (2.0 * lump.bounding_radius > max_lump) {
     std::ostringstream msg;
     msg << std::setprecision(3) << "coarse_graining.factor " << s << " makes a lump "
@@ -250,7 +231,7 @@ std::string expand_scenario(const YamlNode& root) {
     << 100.0 * throughput / capacity << " % of capacity) through the "
     << (bed ? "belt-bed inlet" : "feed hopper") << ".\n"
     << "# Coarse graining: lumps scaled by s = " << s << " (" << 2000.0 * lump.bounding_radius
-    << " mm across, " << lump.spheres.size() << " sub-spheres; estimated " << std::llround(estimate)
+    << " mm across, " << lump.spheres << " sub-spheres; estimated " << std::llround(estimate)
     << " s of wall time on 2 cores"
     << (p.coarse_graining == 0.0
             ? ", chosen for the budget of " + yaml_number(p.wall_time_budget) + " s"
@@ -283,18 +264,8 @@ std::string expand_scenario(const YamlNode& root) {
         << ", rolling_friction: " << yaml_number(c.wall_rolling_friction)
         << ", archard_coefficient: " << yaml_number(c.archard_coefficient) << "}\n";
   }
-  const bool clumps = lump.spheres.size() > 1 || !p.clump.empty();
-  if (clumps) {
-    y << "clumps:\n  - name: lump   # the " << p.clump << " preset's shape scaled by "
-      << yaml_number(s) << "\n    spheres: [";
-    for (std::size_t k = 0; k < lump.spheres.size(); ++k) {
-      const SubSphere& sp = lump.spheres[k];
-      y << (k ? ",\n              " : "") << "[" << yaml_number(sp.centre.x) << ", "
-        << yaml_number(sp.centre.y) << ", " << yaml_number(sp.centre.z) << ", "
-        << yaml_number(sp.radius) << "]";
-    }
-    y << "]\n";
-  }
+  if (clump)
+    y << "clumps:\n  - {name: lump, preset: " << p.clump << ", scale: " << yaml_number(s) << "}\n";
   y << "time_step: {rayleigh_fraction: " << yaml_number(kRayleighFraction)
     << ", impact_velocity: " << yaml_number(1.1 * g.impact_speed) << "}\n"
     << "end_time: " << yaml_number(p.end_time) << "\n"
@@ -322,7 +293,7 @@ std::string expand_scenario(const YamlNode& root) {
       << "    velocity: [0, 0, -1]\n";
   }
   y << "    material: " << mat << "\n";
-  if (clumps)
+  if (clump)
     y << "    clump: lump\n";
   else
     y << "    radius: " << yaml_number(lump.bounding_radius) << "\n";

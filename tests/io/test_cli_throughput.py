@@ -67,8 +67,9 @@ class RealThroughput(unittest.TestCase):
     def test_feeds_eighty_percent_of_the_belt_capacity(self):
         c = self.summary["chute"]
         self.assertAlmostEqual(c["belt_capacity"]["value"], 104.7, delta=0.1)
+        # 10 significant digits in the expanded case.
         self.assertAlmostEqual(c["throughput"]["value"], 0.8 * c["belt_capacity"]["value"],
-                               delta=1e-9)
+                               delta=1e-8 * c["throughput"]["value"])
         self.assertEqual(c["coarse_graining"], 6)
         with open(os.path.join(self.out, "case_expanded.yaml")) as f:
             expanded = f.read()
