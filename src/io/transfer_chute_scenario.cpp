@@ -160,10 +160,10 @@ std::string expand_scenario(const YamlNode& root) {
   // Wear is fitted once the stream covers the chute and the bed on it has formed: the
   // arrival, twice the time to cross the chute, and 0.1 s.
   g.steady_from = p.steady_from >= 0.0 ? p.steady_from : g.arrival + 2.0 * on_chute + 0.1;
-  if (g.steady_from + 0.3 >= p.end_time) {
+  if (g.steady_from >= p.end_time) {
     std::ostringstream msg;
     msg << "end_time " << p.end_time
-        << " s leaves less than 0.3 s of steady flow on the chute (from " << std::setprecision(3)
+        << " s ends before the flow on the chute is steady (from " << std::setprecision(3)
         << g.steady_from << " s: the stream arrives at about " << g.arrival
         << " s); give a longer end_time";
     (root.find("end_time") ? root["end_time"] : root).fail(msg.str());
