@@ -162,9 +162,8 @@ std::string expand_scenario(const YamlNode& root) {
   g.steady_from = p.steady_from >= 0.0 ? p.steady_from : g.arrival + 2.0 * on_chute + 0.1;
   if (g.steady_from >= p.end_time) {
     std::ostringstream msg;
-    msg << "end_time " << p.end_time
-        << " s ends before the flow on the chute is steady (from " << std::setprecision(3)
-        << g.steady_from << " s: the stream arrives at about " << g.arrival
+    msg << "end_time " << p.end_time << " s ends before the flow on the chute is steady (from "
+        << std::setprecision(3) << g.steady_from << " s: the stream arrives at about " << g.arrival
         << " s); give a longer end_time";
     (root.find("end_time") ? root["end_time"] : root).fail(msg.str());
   }
@@ -179,8 +178,8 @@ std::string expand_scenario(const YamlNode& root) {
     clump = make_clump_template("lump", bulk_material_preset(p.clump).shape, InertiaOptions{});
   auto cost = [&](double s) {
     const Lump l = lump_at(p, clump, s);
-    const double in_domain = throughput * g.residence / (bulk.density * l.volume) *
-                             static_cast<double>(l.spheres);
+    const double in_domain =
+        throughput * g.residence / (bulk.density * l.volume) * static_cast<double>(l.spheres);
     const double steps =
         std::min(p.end_time, g.steady_from + 1.0) / time_step(bulk, l.smallest_radius);
     return in_domain * steps / kParticleStepsPerSecond;
