@@ -27,7 +27,8 @@ BatchRates batch_rates(const std::vector<double>& t, const std::vector<double>& 
   const std::size_t k = cut.size() - 1;
   const double span = t[cut.back()] - t[cut.front()];
   if (span <= 0.0) return b;
-  b.rate.value = (y[cut.back()] - y[cut.front()]) / span;
+  // A depth never decreases: a negative increase is the CSV's rounding (10 digits).
+  b.rate.value = std::max(0.0, (y[cut.back()] - y[cut.front()]) / span);
   std::vector<double> r(k);
   for (std::size_t i = 0; i < k; ++i)
     r[i] = (y[cut[i + 1]] - y[cut[i]]) / (t[cut[i + 1]] - t[cut[i]]);

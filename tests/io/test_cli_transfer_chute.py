@@ -83,10 +83,16 @@ class TransferChute(unittest.TestCase):
                     "mean_pressure", "peak_pressure", "max_displacement", "max_von_mises"):
             self.assertGreater(c[key]["value"], 0.0, key)
         self.assertEqual(c["wear_rate"]["unit"], "mm/h")
-        self.assertGreater(c["wear_rate"]["value"], 0.0)
+        # A dilute stream: the deepest triangle may see no hit in the 0.25 s window (its rate is
+        # then 0 and the life null), the mean depth always grows.
+        self.assertGreaterEqual(c["wear_rate"]["value"], 0.0)
+        self.assertGreater(c["mean_wear_rate"]["value"], 0.0)
         life = c["liner_life"]
-        self.assertAlmostEqual(life["value"],
-                               0.010 / (c["wear_rate"]["value"] / 1000.0), delta=1e-6 * life["value"])
+        if c["wear_rate"]["value"] > 0.0:
+            self.assertAlmostEqual(life["value"], 0.010 / (c["wear_rate"]["value"] / 1000.0),
+                                   delta=1e-6 * life["value"])
+        else:
+            self.assertIsNone(life["value"])
         self.assertGreaterEqual(len(life["assumptions"]), 3)
         k = self.summary["coupling"]
         self.assertEqual(k["mode"], "two_way")
