@@ -4,7 +4,9 @@
 with spheres of r = 3 mm (s = 1) and 6 mm (s = 2), 0.9 s of flow, window 0.45-0.9 s, one seed.
 What carries over between the two (mean pressures, the stream's speed, mass flow and mass per
 area), what scales by a known law (impacts ∝ s^-3, contacts ∝ s^-2, the one-step peak pressure
-grows) and the documented rise of the wear and energy rates with s."""
+grows) and the documented rise of the wear and energy rates with s. Then the coal-clump slice
+(cases/upscaling-slice/clumps.yaml) at s = 2 and 4: loads, stream and — the lumps slide —
+wear carry over; the normal energy rate does not."""
 import os
 import sys
 import tempfile
@@ -14,7 +16,7 @@ from test_cli import ROOT, run
 
 sys.path.insert(0, os.path.join(ROOT, "tools", "upscaling"))
 from scaled_case import TemplateError, scaled_case_text  # noqa: E402
-from upscaling_check import TEMPLATE, measure_kw  # noqa: E402
+from upscaling_check import CLUMP_TEMPLATE, TEMPLATE, measure_kw  # noqa: E402
 from slice_metrics import measure  # noqa: E402
 
 END, WINDOW = 0.9, (0.45, 0.9)
@@ -35,30 +37,46 @@ INVARIANT = {  # key: tolerance on |ratio - 1|
 }
 
 
-class Upscaling(unittest.TestCase):
+def run_family(tmp, template_path, scales, end, window, clumps=False):
+    """Runs the template at each scale (seed 1, 1 thread) in tmp; the measurements by scale."""
+    with open(template_path) as f:
+        template = f.read()
+    m = {}
+    for s in scales:
+        case = os.path.join(tmp, "s%d.yaml" % s)
+        with open(case, "w") as f:
+            f.write(scaled_case_text(template, s, end_time=end))
+        out = os.path.join(tmp, "s%d" % s)
+        r = run("run", case, "--out", out, "--quiet", "--threads", "1", timeout=600)
+        if r.returncode != 0:
+            raise AssertionError(r.stderr)
+        m[s] = measure(out, window, **measure_kw(clumps))
+    return m
+
+
+class FamilyPair:
+    """A fine and a coarse member of a family (SCALES), run once per class; the invariants
+    (INVARIANT: key → tolerance on |coarse / fine − 1|) carry over."""
+
     @classmethod
     def setUpClass(cls):
         cls.tmp = tempfile.TemporaryDirectory()
-        cls.m = {}
-        with open(TEMPLATE) as f:
-            template = f.read()
-        for s in (1, 2):
-            case = os.path.join(cls.tmp.name, "s%d.yaml" % s)
-            with open(case, "w") as f:
-                f.write(scaled_case_text(template, s, end_time=END))
-            out = os.path.join(cls.tmp.name, "s%d" % s)
-            r = run("run", case, "--out", out, "--quiet", "--threads", "1", timeout=600)
-            if r.returncode != 0:
-                raise AssertionError(r.stderr)
-            cls.m[s] = measure(out, WINDOW, **measure_kw())
+        cls.m = run_family(cls.tmp.name, cls.TEMPLATE_PATH, cls.SCALES, cls.END, cls.WINDOW,
+                           cls.CLUMPS)
 
     def ratio(self, key):
-        return self.m[2][key] / self.m[1][key]
+        fine, coarse = self.SCALES
+        return self.m[coarse][key] / self.m[fine][key]
 
     def test_mean_loads_and_stream_carry_over(self):
-        for key, tol in INVARIANT.items():
+        for key, tol in self.INVARIANT.items():
             with self.subTest(key=key):
                 self.assertAlmostEqual(self.ratio(key), 1.0, delta=tol)
+
+
+class Upscaling(FamilyPair, unittest.TestCase):
+    TEMPLATE_PATH, SCALES, END, WINDOW, CLUMPS, INVARIANT = (TEMPLATE, (1, 2), END, WINDOW,
+                                                            False, INVARIANT)
 
     def test_counts_follow_the_particle_number(self):
         # Impacts per area and time ∝ s^-3 (lumps per second); contacts ∝ s^-2 (lumps per
@@ -87,6 +105,45 @@ class Upscaling(unittest.TestCase):
                 self.assertLess(self.ratio(key), high)
 
 
+# The coal-clump family (cases/upscaling-slice/clumps.yaml): s = 2 against s = 4, the cheapest
+# factor-2 pair (s = 1 costs ~15 CPU-minutes; docs/validation.md), 0.6 s, window 0.45-0.6 s,
+# seed 1. Tolerances: twice the largest |ratio - 1| over seeds 1-3 of
+# `upscaling_check.py --clumps` in this window (these are its seed-1 runs), rounded up.
+# Largest measured: pressures 1.8 %, 1.5 %; speed 2.5 %; section flow 3.9 %; mass per area
+# 3.9 %; removed mass rate 3.6 %.
+CLUMP_END, CLUMP_WINDOW = 0.6, (0.45, 0.6)
+CLUMP_INVARIANT = {
+    "plate_pressure": 0.04,
+    "zone_pressure": 0.03,
+    "section_speed": 0.05,
+    "section_mass_flow": 0.08,
+    "section_holdup": 0.08,
+    "removed_mass_rate": 0.08,
+}
+
+
+class UpscalingClumps(FamilyPair, unittest.TestCase):
+    TEMPLATE_PATH, SCALES, END, WINDOW, CLUMPS, INVARIANT = (CLUMP_TEMPLATE, (2, 4), CLUMP_END,
+                                                            CLUMP_WINDOW, True, CLUMP_INVARIANT)
+
+    def test_sliding_lumps_keep_the_wear_rate(self):
+        # Clumps slide (the effective slip E_t/(μ p) is ~70 % of the stream speed, against
+        # ~20 % for the rolling spheres), so the wear and tangential energy rates carry over
+        # within the issue's 10 % aim for a factor 2; measured × 0.950-0.973 (plate wear),
+        # × 0.909-0.946 (impact-zone wear), × 0.946-0.968 (plate tangential) over seeds 1-3.
+        for key in ("plate_wear_rate", "zone_wear_rate", "plate_tangential_power"):
+            with self.subTest(key=key):
+                self.assertAlmostEqual(self.ratio(key), 1.0, delta=0.10)
+
+    def test_normal_energy_rate_rises_with_s_as_documented(self):
+        # Not invariant (docs/validation.md): Σ|Fn vn| grows with the lumps' agitation, ∝ s;
+        # measured × 1.98-2.35 over seeds 1-3 (plate and impact zone).
+        for key in ("plate_normal_power", "zone_normal_power"):
+            with self.subTest(key=key):
+                self.assertGreater(self.ratio(key), 1.5)
+                self.assertLess(self.ratio(key), 3.0)
+
+
 class ScaledCaseInput(unittest.TestCase):
     def test_radius_only_is_scaled(self):
         with open(TEMPLATE) as f:
@@ -95,6 +152,14 @@ class ScaledCaseInput(unittest.TestCase):
         changed = [(a, b) for a, b in zip(template.splitlines(), text.splitlines()) if a != b]
         self.assertEqual(len(changed), 3, changed)  # radius, end_time, seed
         self.assertIn("radius: 0.009", text)
+
+    def test_clump_scale_only_is_scaled(self):
+        with open(CLUMP_TEMPLATE) as f:
+            template = f.read()
+        text = scaled_case_text(template, 4, end_time=0.2, seed=7)
+        changed = [(a, b) for a, b in zip(template.splitlines(), text.splitlines()) if a != b]
+        self.assertEqual(len(changed), 3, changed)  # the clump's scale, end_time, seed
+        self.assertIn("{name: lump, preset: coal, scale: 4}", text)
 
     def test_bad_templates_are_refused(self):
         with open(TEMPLATE) as f:
@@ -105,6 +170,10 @@ class ScaledCaseInput(unittest.TestCase):
                                  "time_step: {value: 5.0e-5}")
         with self.assertRaisesRegex(TemplateError, "rayleigh_fraction"):
             scaled_case_text(fixed, 2)
+        with open(CLUMP_TEMPLATE) as f:
+            implicit = f.read().replace("preset: coal, scale: 1}", "preset: coal}")
+        with self.assertRaisesRegex(TemplateError, "explicit `scale`"):
+            scaled_case_text(implicit, 2)
 
 
 if __name__ == "__main__":

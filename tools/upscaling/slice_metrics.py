@@ -99,17 +99,27 @@ def triangle_rates(plate, first, last, t1, t2, select):
     }
 
 
+def lump_masses(poly, density):
+    """Each point's mass [kg]: a bodies frame's `mass` (a clump's: its sub-spheres overlap, so
+    their volumes do not add up to it), else the solid sphere's ρ 4/3 π r³."""
+    data = poly.GetPointData()
+    if data.HasArray("mass"):
+        return vtk_to_numpy(data.GetArray("mass")).astype(float)
+    r = vtk_to_numpy(data.GetArray("radius")).astype(float)
+    return density * 4.0 / 3.0 * math.pi * r ** 3
+
+
 def stream_in_section(plate, poly, density, section):
     """Mass flux [kg/s] through, mass-weighted downslope speed [m/s], depth 2⟨ζ⟩ [m] (of the
-    centres; a uniform layer of thickness h has ⟨ζ⟩ = h/2 at any sphere size) and mass per
-    plate area [kg/m²] of the spheres whose centres lie over the section ξ ∈ [a, b]."""
+    centres — of mass, for clumps; a uniform layer of thickness h has ⟨ζ⟩ = h/2 at any lump
+    size) and mass per plate area [kg/m²] of the lumps whose centres lie over the section
+    ξ ∈ [a, b]."""
     x = vtk_to_numpy(poly.GetPoints().GetData()).astype(float)
     v = vtk_to_numpy(poly.GetPointData().GetArray("velocity")).astype(float)
-    r = vtk_to_numpy(poly.GetPointData().GetArray("radius")).astype(float)
     xi, zeta = plate.xi_zeta(x)
     a, b = section
     on = (xi >= a) & (xi < b) & (zeta > 0.0)
-    m = density * 4.0 / 3.0 * math.pi * r[on] ** 3
+    m = lump_masses(poly, density)[on]
     mass = m.sum()
     if mass == 0.0:
         return {"mass_flow": 0.0, "speed": 0.0, "depth": 0.0, "holdup": 0.0}
@@ -135,7 +145,8 @@ def measure(results, window, *, mesh="chute", density, impact_zone, section):
     """The upscaling check's quantities over the window (t1, t2): plate means, impact-zone
     means (triangles whose centroid ξ lies in `impact_zone`), the stream in `section` (frame
     average), the mass removed per second, the mean number of sphere-mesh contacts and the
-    largest one-step peak pressure of the run."""
+    largest one-step peak pressure of the run. The stream is read from bodies.pvd (the clumps'
+    centres of mass, velocities and masses) when the run has clumps, else from particles.pvd."""
     mesh_pvd = os.path.join(results, "mesh_%s.pvd" % mesh)
     mesh_frames = pvd_frames(mesh_pvd)
     t1, first = frame_at(mesh_frames, window[0], mesh_pvd)
@@ -151,8 +162,10 @@ def measure(results, window, *, mesh="chute", density, impact_zone, section):
                 triangle_rates(plate, first, last, t1, t2, zone).items()})
     out["peak_pressure"] = float(cell_array(last, "peak_pressure").max())
 
-    particle_frames = [(t, p) for t, p in pvd_frames(os.path.join(results, "particles.pvd"))
-                       if t1 - 1e-9 <= t <= t2 + 1e-9]
+    lumps = os.path.join(results, "bodies.pvd")
+    if not os.path.exists(lumps):
+        lumps = os.path.join(results, "particles.pvd")
+    particle_frames = [(t, p) for t, p in pvd_frames(lumps) if t1 - 1e-9 <= t <= t2 + 1e-9]
     stream = [stream_in_section(plate, read_polydata(p), density, section)
               for _, p in particle_frames]
     for key in stream[0]:

@@ -1,14 +1,17 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: MIT
 """The particle-upscaling check (docs/validation.md, "Particle upscaling"): runs the chute
-slice of cases/upscaling-slice/case.yaml at scale factors s (sphere radius 3 mm × s, s³ fewer
-lumps at the same mass rate) and feed seeds, measures each run over the steady window and
-prints the table of deviations from s = 1.
+slice of cases/upscaling-slice/case.yaml (spheres of r = 3 mm × s) or, with --clumps,
+cases/upscaling-slice/clumps.yaml (the coal preset's 9-sphere lumps at `scale: s`) at scale
+factors s (s³ fewer lumps at the same mass rate) and feed seeds, measures each run over the
+steady window and prints the table of deviations from the first s.
 
     python3 tools/upscaling/upscaling_check.py --bin build/chutewear --out /tmp/upscaling
 
 writes OUT/s<s>_seed<k>/ (case.yaml and its results) and OUT/table.json, prints the Markdown
-table. Defaults: s = 1 2 3, seeds 1 2 3, 1.5 s of flow, window 0.6-1.5 s, 1 thread (about 4 CPU-minutes).
+table. Defaults: s = 1 2 3, seeds 1 2 3, 1.5 s of flow, window 0.6-1.5 s, 1 thread (spheres:
+about 4 CPU-minutes; the clumps' s = 1 costs ~30 CPU-minutes per simulated second, see
+docs/validation.md for the shortened command).
 """
 import argparse
 import json
@@ -27,12 +30,15 @@ from slice_metrics import batch_means, measure  # noqa: E402
 
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 TEMPLATE = os.path.join(ROOT, "cases", "upscaling-slice", "case.yaml")
+CLUMP_TEMPLATE = os.path.join(ROOT, "cases", "upscaling-slice", "clumps.yaml")
 DENSITY = 1500.0  # the coal preset's (docs/materials.md)
-# ξ down the slope from the plate's top edge [m]. The feed box's stream lands on ξ ≈ 0.12-0.28 m
-# (free flight from its corners, at (1, 0, -2) m/s): the impact zone is the three rows of 6 cm
-# cells over 0.12-0.30 m. The stream section, 0.42-0.54 m, is past the landing and one cell
-# short of the lower edge.
+# ξ down the slope from the plate's top edge [m]. The sphere case's feed box lands its stream on
+# ξ ≈ 0.12-0.28 m (free flight from its corners, at (1, 0, -2) m/s): the impact zone is the
+# three rows of 6 cm cells over 0.12-0.30 m. The clump case's longer, taller box lands it on
+# ξ ≈ 0.05-0.38 m: the five rows over 0.06-0.36 m. The stream section, 0.42-0.54 m, is past both
+# landings and one cell short of the lower edge.
 IMPACT_ZONE = (0.12, 0.30)
+CLUMP_IMPACT_ZONE = (0.06, 0.36)
 SECTION = (0.42, 0.54)
 M_PER_S_TO_UM_PER_H = 1e6 * 3600.0
 
@@ -58,16 +64,19 @@ QUANTITIES = [
 ]
 
 
-def measure_kw():
-    return {"density": DENSITY, "impact_zone": IMPACT_ZONE, "section": SECTION}
+def measure_kw(clumps=False):
+    """The `measure` arguments of the sphere family, or of the clump family."""
+    return {"density": DENSITY, "impact_zone": CLUMP_IMPACT_ZONE if clumps else IMPACT_ZONE,
+            "section": SECTION}
 
 
-def run_case(binary, out, scale, seed, end_time, threads):
+def run_case(binary, out, scale, seed, end_time, threads, clumps=False):
     """Writes and runs one member of the family; returns its results folder."""
     os.makedirs(out, exist_ok=True)
-    with open(TEMPLATE) as f:
+    with open(CLUMP_TEMPLATE if clumps else TEMPLATE) as f:
         text = scaled_case_text(f.read(), scale, end_time=end_time, seed=seed,
-                                name="upscaling-s%g-seed%d" % (scale, seed))
+                                name="upscaling-%s-s%g-seed%d"
+                                % ("clumps" if clumps else "spheres", scale, seed))
     case = os.path.join(out, "case.yaml")
     with open(case, "w") as f:
         f.write(text)
@@ -83,8 +92,10 @@ def run_case(binary, out, scale, seed, end_time, threads):
 def run_summary(results):
     with open(os.path.join(results, "summary.json")) as f:
         s = json.load(f)
+    (feed,) = s["mass_balance"]["factories"]
     return {"time_step": s["time_step"]["value"], "steps": s["steps"],
-            "wall_time": s["wall_time"]["value"], "particles_end": s["particles"]}
+            "wall_time": s["wall_time"]["value"], "particles_end": s["particles"],
+            "feed_shortfall": feed["shortfall"]}
 
 
 def mean_sd(values):
@@ -123,31 +134,41 @@ def main():
     ap.add_argument("--out", required=True, help="work folder")
     ap.add_argument("--scales", type=float, nargs="+", default=[1, 2, 3])
     ap.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3])
+    ap.add_argument("--reference-seeds", type=int, nargs="+",
+                    help="seeds at the first scale, the costliest runs (default: --seeds)")
+    ap.add_argument("--clumps", action="store_true",
+                    help="the coal-clump family (cases/upscaling-slice/clumps.yaml)")
     ap.add_argument("--end", type=float, default=1.5, help="end time [s]")
     ap.add_argument("--window", type=float, nargs=2, default=[0.6, 1.5])
     ap.add_argument("--batches", type=int, default=3, help="batch means within a run")
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--measure-only", action="store_true", help="reuse existing results")
     a = ap.parse_args()
+    kw = measure_kw(a.clumps)
     runs, table = {}, {}
     for s in a.scales:
         per_seed = []
-        for seed in a.seeds:
+        seeds = a.reference_seeds if s == a.scales[0] and a.reference_seeds else a.seeds
+        for seed in seeds:
             out = os.path.join(a.out, "s%g_seed%d" % (s, seed))
             results = os.path.join(out, "results")
             if not a.measure_only:
-                results = run_case(a.bin, out, s, seed, a.end, a.threads)
-            m = measure(results, tuple(a.window), **measure_kw())
-            batches = batch_means(results, tuple(a.window), a.batches, **measure_kw())
-            runs["s%g_seed%d" % (s, seed)] = {"summary": run_summary(results), "window": m,
+                results = run_case(a.bin, out, s, seed, a.end, a.threads, a.clumps)
+            m = measure(results, tuple(a.window), **kw)
+            batches = batch_means(results, tuple(a.window), a.batches, **kw)
+            summary = run_summary(results)
+            runs["s%g_seed%d" % (s, seed)] = {"summary": summary, "window": m,
                                               "batches": batches}
             per_seed.append(m)
-            print("s = %g seed %d: %s" % (s, seed, json.dumps(runs["s%g_seed%d" % (s, seed)]
-                                                           ["summary"])), flush=True)
+            print("s = %g seed %d: %s" % (s, seed, json.dumps(summary)), flush=True)
+            if summary["feed_shortfall"]:
+                print("warning: s = %g seed %d: the feed fell short of its mass rate"
+                      % (s, seed), flush=True)
         table[str(s)] = {key: mean_sd([m[key] for m in per_seed]) for key, *_ in QUANTITIES}
     cpu = resource.getrusage(resource.RUSAGE_CHILDREN)
-    result = {"scales": a.scales, "seeds": a.seeds, "end": a.end, "window": a.window,
-              "impact_zone": IMPACT_ZONE, "section": SECTION, "runs": runs, "table": table,
+    result = {"scales": a.scales, "seeds": a.seeds, "reference_seeds": a.reference_seeds,
+              "clumps": a.clumps, "end": a.end, "window": a.window,
+              "impact_zone": kw["impact_zone"], "section": SECTION, "runs": runs, "table": table,
               "cpu_seconds": cpu.ru_utime + cpu.ru_stime}
     with open(os.path.join(a.out, "table.json"), "w") as f:
         json.dump(result, f, indent=1)
