@@ -17,7 +17,8 @@
 
 namespace chutewear {
 
-/// All clumps of a world. Every array has size() entries.
+/// All clumps of a world. Every array has size() entries (and is carried by apply_order); the
+/// bodies are in the order of their sub-spheres (first ascending).
 struct Bodies {
   std::vector<std::uint64_t> id;              ///< user-visible id (1-based, never reused)
   std::vector<Vec3> x;                        ///< centre of mass [m]

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// Sphere particle store, structure of arrays (STYLE.md §7.6). Index i is the storage slot;
-// ParticleId is the user-visible identity written to every output.
+// Sphere particle store, structure of arrays (STYLE.md §7.6). Index i is the storage slot (the
+// solver re-sorts the slots in space, spatial_order.hpp); ParticleId is the user-visible
+// identity written to every output.
 #pragma once
 
 #include <cstddef>
@@ -22,7 +23,7 @@ struct ParticleSpec {
   MaterialId material{};
 };
 
-/// All spheres of a world. Every array has size() entries.
+/// All spheres of a world. Every array has size() entries (and is carried by apply_order).
 struct Particles {
   std::vector<ParticleId> id;
   std::vector<Vec3> x;              ///< centre position [m]
@@ -37,7 +38,7 @@ struct Particles {
   std::vector<MaterialId> material;
   /// The clump (Bodies index) a sphere belongs to, or kFreeBody for a sphere of its own.
   std::vector<std::uint32_t> body;
-  /// The id the next added sphere gets (ids are never reused, so they grow with the index).
+  /// The id the next added sphere gets (ids are never reused).
   std::uint64_t next_id = 1;
 
   std::size_t size() const { return x.size(); }

@@ -67,6 +67,7 @@ Solver::Solver(World& world, SolverSettings settings, SolverState state,
 }
 
 void Solver::rebuild_neighbors() {
+  if (sort_due()) sort_particles();
   const Particles& p = world_.particles;
   if (settings_.max_skin > settings_.skin) {
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());

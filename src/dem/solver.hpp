@@ -23,7 +23,15 @@ struct SolverSettings {
   /// Largest skin [m]: above `skin`, the skin adapts to the flow at each rebuild (adaptive_skin);
   /// at or below it, the skin stays `skin`.
   double max_skin = 0.0;
+  /// The spheres are put in Morton order (spatial_order.hpp) at every this many neighbour
+  /// rebuilds (0: never). Numerics only: each pair's contribution is the same, only the order
+  /// of the per-sphere sums changes.
+  std::uint32_t sort_every = 8;
 };
+
+/// Worlds of at most this many spheres are never re-sorted (they fit in the cache anyway, and
+/// small test worlds keep the numbering they were built with).
+inline constexpr std::size_t kMinSorted = 1024;
 
 /// Neighbour-list rebuilds aim at one per this many steps in adaptive mode.
 inline constexpr double kStepsPerRebuild = 10.0;
@@ -113,6 +121,11 @@ class Solver {
 
  private:
   void rebuild_neighbors();
+  /// Puts the world's spheres and bodies in Morton order (at the start of a rebuild, when due)
+  /// and renumbers every per-sphere state the solver keeps: the pair list with its histories
+  /// (a pair whose ends swap gets its history negated), the wall and mesh contact state.
+  void sort_particles();
+  bool sort_due() const;
   /// Re-lays the plane-wall arrays ([w · n + i]) for a new particle numbering: new_index[i] of
   /// each old particle, or −1 when deleted; `n_new` particles afterwards, new ones empty.
   void renumber_wall_state(const std::vector<std::int64_t>& new_index, std::size_t n_new);

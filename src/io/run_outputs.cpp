@@ -170,7 +170,7 @@ void RunOutputs::write_frame(const Solver& solver, const World& world) {
   if (!case_.outputs.write_vtk) return;
   char name[64];
   std::snprintf(name, sizeof name, "particles_%05zu.vtp", frame_++);
-  write_particles_vtp(dir_ + "/" + name, world.particles);
+  write_particles_vtp(dir_ + "/" + name, world.particles, world.bodies);
   if (bodies_pvd_) {
     const std::string file = series_file("bodies", name);
     write_bodies_vtp(dir_ + "/" + file, world.bodies);
@@ -214,15 +214,16 @@ void RunOutputs::write_timeseries_row(const Solver& solver, const World& world,
 
 void RunOutputs::write_trace(const Solver& solver, const World& world) {
   if (!trace_) return;
-  // Ids grow with the storage index (never reused, deletions keep the order): a binary search
-  // finds each traced particle, and one that has left the domain is skipped.
+  // The spheres are stored in a spatial order (spatial_order.hpp): one pass finds the traced
+  // ones, written in the order the case lists them; one that has left the domain is skipped.
   const Particles& p = world.particles;
-  for (ParticleId id : case_.outputs.trace_ids) {
-    const auto it = std::lower_bound(p.id.begin(), p.id.end(), id, [](ParticleId a, ParticleId b) {
-      return value(a) < value(b);
-    });
-    if (it == p.id.end() || *it != id) continue;
-    const std::size_t i = static_cast<std::size_t>(it - p.id.begin());
+  const std::vector<ParticleId>& traced = case_.outputs.trace_ids;
+  std::vector<std::size_t> at(traced.size(), p.size());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t k = 0; k < traced.size(); ++k)
+      if (traced[k] == p.id[i]) at[k] = i;
+  for (const std::size_t i : at) {
+    if (i == p.size()) continue;
     trace_file_ << solver.time() << ',' << solver.step_count() << ',' << value(p.id[i]);
     for (const Vec3* v : {&p.x[i], &p.v[i], &p.omega[i], &p.force[i], &p.torque[i]})
       trace_file_ << ',' << v->x << ',' << v->y << ',' << v->z;

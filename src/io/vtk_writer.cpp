@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "io/vtk_writer.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -119,31 +120,55 @@ Block integers(const char* type, const char* name, const std::vector<T>& v) {
       raw_bytes(v)};
 }
 
+// The rows of a particle or body file in ascending id: the solver keeps spheres and bodies in
+// a spatial order (spatial_order.hpp), the files list them as they were added.
+template <class Key>
+std::vector<std::size_t> by_id(std::size_t n, Key key) {
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
+  return order;
+}
+template <class T>
+std::vector<T> gathered(const std::vector<T>& v, const std::vector<std::size_t>& order) {
+  std::vector<T> out(order.size());
+  for (std::size_t r = 0; r < order.size(); ++r) out[r] = v[order[r]];
+  return out;
+}
+
 }  // namespace
 
-void write_particles_vtp(const std::string& path, const Particles& p) {
+void write_particles_vtp(const std::string& path, const Particles& p, const Bodies& b) {
   const std::size_t n = p.size();
-  std::vector<std::int64_t> ids(n), offsets(n), connectivity(n);
+  const std::vector<std::size_t> order = by_id(n, [&](std::size_t i) { return value(p.id[i]); });
+  // A sphere's body is that body's row in the bodies file, which lists them by id too.
+  const std::vector<std::size_t> body_order =
+      by_id(b.size(), [&](std::size_t k) { return b.id[k]; });
+  std::vector<std::int64_t> body_row(b.size());
+  for (std::size_t r = 0; r < body_order.size(); ++r)
+    body_row[body_order[r]] = static_cast<std::int64_t>(r);
+  std::vector<std::int64_t> ids(n), offsets(n), connectivity(n), body(n);
   std::vector<std::int32_t> material(n);
-  std::vector<std::int64_t> body(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    ids[i] = static_cast<std::int64_t>(value(p.id[i]));
-    body[i] = p.body[i] == kFreeBody ? -1 : static_cast<std::int64_t>(p.body[i]);
-    connectivity[i] = static_cast<std::int64_t>(i);
-    offsets[i] = static_cast<std::int64_t>(i + 1);
-    material[i] = static_cast<std::int32_t>(index(p.material[i]));
+  for (std::size_t s = 0; s < n; ++s) {
+    const std::size_t i = order[s];
+    ids[s] = static_cast<std::int64_t>(value(p.id[i]));
+    body[s] = p.body[i] == kFreeBody ? -1 : body_row[p.body[i]];
+    connectivity[s] = static_cast<std::int64_t>(s);
+    offsets[s] = static_cast<std::int64_t>(s + 1);
+    material[s] = static_cast<std::int32_t>(index(p.material[i]));
   }
   PolyData d;
   d.points = d.verts = n;
   d.point_attributes = R"(Scalars="radius" Vectors="velocity")";
   d.point_data = {integers("Int64", "id", ids),
-                  float64("radius", p.radius),
+                  float64("radius", gathered(p.radius, order)),
                   integers("Int32", "material", material),
-                  vector3("velocity", p.v),
-                  vector3("angular_velocity", p.omega),
-                  vector3("force", p.force),
+                  vector3("velocity", gathered(p.v, order)),
+                  vector3("angular_velocity", gathered(p.omega, order)),
+                  vector3("force", gathered(p.force, order)),
                   integers("Int64", "body", body)};
-  d.position = vector3("position", p.x);
+  d.position = vector3("position", gathered(p.x, order));
   d.connectivity = integers("Int64", "connectivity", connectivity);
   d.offsets = integers("Int64", "offsets", offsets);
   write_polydata(path, d);
@@ -151,13 +176,15 @@ void write_particles_vtp(const std::string& path, const Particles& p) {
 
 void write_bodies_vtp(const std::string& path, const Bodies& b) {
   const std::size_t n = b.size();
+  const std::vector<std::size_t> order = by_id(n, [&](std::size_t k) { return b.id[k]; });
   std::vector<std::int64_t> ids(n), offsets(n), connectivity(n), templates(n);
   std::vector<double> orientation;
-  for (std::size_t k = 0; k < n; ++k) {
-    ids[k] = static_cast<std::int64_t>(b.id[k]);
-    connectivity[k] = static_cast<std::int64_t>(k);
-    offsets[k] = static_cast<std::int64_t>(k + 1);
-    templates[k] = b.template_index[k];
+  for (std::size_t r = 0; r < n; ++r) {
+    const std::size_t k = order[r];
+    ids[r] = static_cast<std::int64_t>(b.id[k]);
+    connectivity[r] = static_cast<std::int64_t>(r);
+    offsets[r] = static_cast<std::int64_t>(r + 1);
+    templates[r] = b.template_index[k];
     for (double c : {b.q[k].w, b.q[k].x, b.q[k].y, b.q[k].z}) orientation.push_back(c);
   }
   PolyData d;
@@ -166,14 +193,14 @@ void write_bodies_vtp(const std::string& path, const Bodies& b) {
   d.point_data = {
       integers("Int64", "id", ids),
       integers("Int64", "template", templates),
-      float64("mass", b.mass),
-      vector3("velocity", b.v),
-      vector3("angular_velocity", b.omega),
+      float64("mass", gathered(b.mass, order)),
+      vector3("velocity", gathered(b.v, order)),
+      vector3("angular_velocity", gathered(b.omega, order)),
       {R"(<DataArray type="Float64" Name="orientation" NumberOfComponents="4" format="appended")",
        raw_bytes(orientation)},
-      vector3("force", b.force),
-      vector3("torque", b.torque)};
-  d.position = vector3("position", b.x);
+      vector3("force", gathered(b.force, order)),
+      vector3("torque", gathered(b.torque, order))};
+  d.position = vector3("position", gathered(b.x, order));
   d.connectivity = integers("Int64", "connectivity", connectivity);
   d.offsets = integers("Int64", "offsets", offsets);
   write_polydata(path, d);

@@ -16,15 +16,16 @@
 namespace chutewear {
 
 /// Writes the particles as a VTK XML PolyData file (.vtp, raw appended binary, one vertex per
-/// sphere) with point data id, radius, material, velocity, angular_velocity, force, body (the
-/// clump's storage index, −1 for a free sphere).
+/// sphere, in ascending id) with point data id, radius, material, velocity, angular_velocity,
+/// force, body (the clump's row in the bodies file, −1 for a free sphere).
 /// Written to a temporary name and renamed, so a reader never sees half a file.
-void write_particles_vtp(const std::string& path, const Particles& particles);
+void write_particles_vtp(const std::string& path, const Particles& particles, const Bodies& bodies);
 
 /// Writes the clumps as a VTK XML PolyData file (.vtp, one vertex per clump at its centre of
-/// mass) with point data id, template, mass, velocity, angular_velocity, orientation (unit
-/// quaternion w, x, y, z: principal frame → world), force and torque. The sub-spheres are in the
-/// particle files (with their `body` index), so ParaView shows the real shapes there.
+/// mass, in ascending id) with point data id, template, mass, velocity, angular_velocity,
+/// orientation (unit quaternion w, x, y, z: principal frame → world), force and torque. The
+/// sub-spheres are in the particle files (with their `body` index), so ParaView shows the real
+/// shapes there.
 void write_bodies_vtp(const std::string& path, const Bodies& bodies);
 
 /// Writes a mesh wall at its pose as a VTK XML PolyData file (.vtp, triangles) with the

@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: MIT
+#include "dem/spatial_order.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace chutewear {
+namespace {
+
+// Spreads the low 21 bits of v to every third bit (the classic magic-number bit interleave).
+std::uint64_t spread_bits(std::uint32_t v) {
+  std::uint64_t x = v & 0x1FFFFFu;
+  x = (x | x << 32) & 0x1F00000000FFFFull;
+  x = (x | x << 16) & 0x1F0000FF0000FFull;
+  x = (x | x << 8) & 0x100F00F00F00F00Full;
+  x = (x | x << 4) & 0x10C30C30C30C30C3ull;
+  x = (x | x << 2) & 0x1249249249249249ull;
+  return x;
+}
+
+template <class T>
+void gather(std::vector<T>& v, const std::vector<std::uint32_t>& old_of_new) {
+  std::vector<T> out(old_of_new.size());
+  for (std::size_t s = 0; s < old_of_new.size(); ++s) out[s] = v[old_of_new[s]];
+  v = std::move(out);
+}
+
+}  // namespace
+
+std::uint64_t morton_code(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
+  return spread_bits(x) | spread_bits(y) << 1 | spread_bits(z) << 2;
+}
+
+SphereOrder morton_order(const Particles& p, const Bodies& b, double cell) {
+  // The units in the old order, each at the position that places it.
+  std::vector<std::uint32_t> first;  // old index of the unit's first sphere
+  std::vector<Vec3> at;
+  for (std::uint32_t i = 0; i < p.size(); ++i) {
+    const std::uint32_t body = p.body[i];
+    if (body == kFreeBody) {
+      first.push_back(i);
+      at.push_back(p.x[i]);
+    } else if (b.first[body] == i) {
+      first.push_back(i);
+      at.push_back(b.x[body]);
+    }
+  }
+  Vec3 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
+          std::numeric_limits<double>::max()};
+  Vec3 hi = -lo;
+  for (const Vec3& x : at)
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = std::min(lo[d], x[d]);
+      hi[d] = std::max(hi[d], x[d]);
+    }
+  // 21 bits per axis: cells grow if the box is wider than 2²¹ of them (escaped spheres).
+  constexpr double kMaxCell = 2097151.0;
+  for (int d = 0; d < 3 && !at.empty(); ++d) cell = std::max(cell, (hi[d] - lo[d]) / kMaxCell);
+  const double inv_cell = 1.0 / cell;
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> key(at.size());
+  for (std::uint32_t u = 0; u < at.size(); ++u) {
+    std::uint32_t c[3];
+    for (int d = 0; d < 3; ++d)
+      c[d] = static_cast<std::uint32_t>(std::clamp((at[u][d] - lo[d]) * inv_cell, 0.0, kMaxCell));
+    key[u] = {morton_code(c[0], c[1], c[2]), u};
+  }
+  std::sort(key.begin(), key.end());
+
+  SphereOrder o;
+  o.old_of_new.reserve(p.size());
+  o.new_of_old.resize(p.size());
+  o.new_body_of_old.resize(b.size());
+  for (const auto& [code, u] : key) {
+    const std::uint32_t i = first[u], body = p.body[i];
+    const std::uint32_t count = body == kFreeBody ? 1 : b.count[body];
+    if (body != kFreeBody) {
+      o.new_body_of_old[body] = static_cast<std::uint32_t>(o.old_body_of_new.size());
+      o.old_body_of_new.push_back(body);
+    }
+    for (std::uint32_t s = i; s < i + count; ++s) {
+      o.new_of_old[s] = static_cast<std::uint32_t>(o.old_of_new.size());
+      o.old_of_new.push_back(s);
+    }
+  }
+  return o;
+}
+
+void apply_order(const SphereOrder& o, Particles& p, Bodies& b) {
+  gather(p.id, o.old_of_new);
+  gather(p.x, o.old_of_new);
+  gather(p.v, o.old_of_new);
+  gather(p.omega, o.old_of_new);
+  gather(p.force, o.old_of_new);
+  gather(p.torque, o.old_of_new);
+  gather(p.radius, o.old_of_new);
+  gather(p.mass, o.old_of_new);
+  gather(p.inv_mass, o.old_of_new);
+  gather(p.inv_inertia, o.old_of_new);
+  gather(p.material, o.old_of_new);
+  gather(p.body, o.old_of_new);
+  for (std::uint32_t& body : p.body)
+    if (body != kFreeBody) body = o.new_body_of_old[body];
+  if (b.size() == 0) return;
+  gather(b.id, o.old_body_of_new);
+  gather(b.x, o.old_body_of_new);
+  gather(b.v, o.old_body_of_new);
+  gather(b.q, o.old_body_of_new);
+  gather(b.angular_momentum, o.old_body_of_new);
+  gather(b.omega, o.old_body_of_new);
+  gather(b.force, o.old_body_of_new);
+  gather(b.torque, o.old_body_of_new);
+  gather(b.mass, o.old_body_of_new);
+  gather(b.inv_inertia, o.old_body_of_new);
+  gather(b.first, o.old_body_of_new);
+  gather(b.count, o.old_body_of_new);
+  gather(b.template_index, o.old_body_of_new);
+  for (std::uint32_t& f : b.first) f = o.new_of_old[f];
+}
+
+}  // namespace chutewear
