@@ -12,7 +12,7 @@ name: coal-chute
 
 materials:
   - {preset: coal}
-  - {preset: steel}        # coal–steel: μs 0.47, μr 0.018, e 0.2, W 8.658e-12 1/Pa (presets)
+  - {preset: steel}        # coal–steel: μs 0.47, μr 0.018, e 0.2, W 8.475e-15 1/Pa (presets)
 
 clumps:
   - {name: lump, preset: coal}

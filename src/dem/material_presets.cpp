@@ -59,16 +59,30 @@ std::vector<SubSphere> corn_design() {
           {{0.25, -0.55, 0.0}, 0.95}, {{-1.0, 0.0, 0.0}, 0.9},  {{-1.8, 0.0, 0.0}, 0.65}};
 }
 
-// Table 2 (density, ν, G, restitution), Table 3 (calibrated μs and μr, pp and pg), Table 4 (W).
+// Table 4 as printed for coal (no unit in the paper).
+constexpr double kCoalTable4 = 8.658e-12;
+
+// Coal's Archard coefficient W [1/Pa] from the wear tester, made on 2026-12-17 with
+//   build/chutewear calibrate wear cases/wear-tester/coal.yaml --measured-rate 4.317e-5mm/h
+// (the paper's rig: one 150 mm disc at 2000 rpm in 1643 coal spheres of 6 mm, Table 3's coal
+// friction; rate window 0.3–0.6 s, steady: halves 0.0420 and 0.0462 mm/h). At W_ref = Table 4's
+// 8.658e-12 the deepest ring (the rim) wore 0.04410 mm/h, so W = 8.658e-12 × 4.317e-5 / 0.04410
+// = 8.475e-15 1/Pa (calibration.json: 8.47542679744284e-15), 1/1022 of Table 4's value
+// (docs/materials.md "The wear coefficient").
+constexpr double kCoalCalibrated = 8.475e-15;
+
+// Table 2 (density, ν, G, restitution), Table 3 (calibrated μs and μr, pp and pg), Table 4 (W as
+// printed): the preset's W is coal's calibrated value times Table 4's ratio to coal.
 BulkMaterialPreset make_bulk(std::string name, double density, double poisson, double shear,
                              double restitution, double mu_s_pp, double mu_r_pp, double mu_s_pg,
-                             double mu_r_pg, double wear, double length,
+                             double mu_r_pg, double table4_wear, double length,
                              std::vector<SubSphere> design) {
   BulkMaterialPreset p;
   p.material = {std::move(name), density, youngs_from_shear(shear, poisson), poisson};
   p.particle_particle = {restitution, mu_s_pp, mu_r_pp};
   p.particle_geometry = {restitution, mu_s_pg, mu_r_pg};
-  p.wear_coefficient = wear;
+  p.table4_wear_coefficient = table4_wear;
+  p.wear_coefficient = kCoalCalibrated * (table4_wear / kCoalTable4);
   p.length = length;
   p.shape = scaled_to_length(std::move(design), length);
   return p;
@@ -91,9 +105,9 @@ std::vector<std::string> geometry_material_preset_names() {
 }
 
 std::optional<BulkMaterialPreset> find_bulk_material_preset(std::string_view name) {
-  //                      ρ [kg/m³] ν     G [Pa] e    μs,pp μr,pp  μs,pg μr,pg  W [1/Pa]  L [m]
+  //                      ρ [kg/m³] ν     G [Pa] e    μs,pp μr,pp  μs,pg μr,pg  Table 4   L [m]
   if (name == "coal")
-    return make_bulk("coal", 1500.0, 0.3, 1e6, 0.2, 0.42, 0.012, 0.47, 0.018, 8.658e-12, 6e-3,
+    return make_bulk("coal", 1500.0, 0.3, 1e6, 0.2, 0.42, 0.012, 0.47, 0.018, kCoalTable4, 6e-3,
                      coal_design());
   if (name == "soybean")
     return make_bulk("soybean", 2000.0, 0.25, 1e6, 0.1, 0.34, 0.009, 0.34, 0.015, 5.364e-12, 4e-3,

@@ -24,9 +24,15 @@ struct BulkMaterialPreset {
   /// Particle–geometry (steel and belt alike: the paper gives one set): restitution (Table 2),
   /// μs,pg and μr,pg (Table 3).
   Interaction particle_geometry;
-  /// Archard wear coefficient W [1/Pa = m²/N] against the chute (Table 4; the paper prints no
-  /// unit, read as EDEM's W, PHYSICS.md B1).
+  /// Archard wear coefficient W [1/Pa = m²/N] against steel (PHYSICS.md B1), consistent with
+  /// the paper's wear tester: coal's from `chutewear calibrate wear` on the project's rig
+  /// against the measured 4.317e-5 mm/h, soybean's and corn's coal's × Table 4's ratio to coal
+  /// (docs/materials.md "The wear coefficient").
   double wear_coefficient = 0.0;
+  /// Table 4's value as printed (the paper gives no unit); as W in 1/Pa it wears the wear
+  /// tester about 1000 times faster than measured (1022×). A case asks for it with
+  /// `wear_coefficient: table4` on the material.
+  double table4_wear_coefficient = 0.0;
   /// The particle's length [m] (Figure 4 text): the shape's largest extent equals it.
   double length = 0.0;
   /// The multi-sphere shape [m] in its design frame (longest axis x, thinnest z); pass it to

@@ -70,6 +70,16 @@ struct ChuteSettings {
   ChuteDuty duty;  ///< how the chute is used, for the answer in the units of the trade
 };
 
+/// A material taken from a preset, and which of the preset's wear coefficients its pairs with
+/// geometry presets get (docs/materials.md "The wear coefficient").
+struct PresetMaterial {
+  std::string material;  ///< the material's name in the case
+  std::string preset;    ///< the preset's name
+  /// false: the preset's W, consistent with the wear tester; true: Table 4's printed value
+  /// (`wear_coefficient: table4`).
+  bool table4_wear = false;
+};
+
 /// Everything a run needs, in SI units.
 struct Case {
   std::string file;               ///< the case file as given
@@ -87,8 +97,8 @@ struct Case {
   std::vector<char> factory_clumps;
   std::vector<OutflowRegion> outflows;  ///< particle sinks
   double outflow_interval = 0.0;        ///< s between outflow checks
-  /// (material name, preset name) of the materials taken from presets (docs/materials.md).
-  std::vector<std::pair<std::string, std::string>> material_presets;
+  /// The materials taken from presets (docs/materials.md).
+  std::vector<PresetMaterial> material_presets;
   std::optional<ChuteSettings> chute;  ///< the chute block, if any
   std::string expanded;  ///< a scenario's generated case text (empty for a plain case)
   nlohmann::json echo;   ///< the inputs as understood, with units, for summary.json

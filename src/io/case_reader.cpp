@@ -61,7 +61,8 @@ void read_materials(const YamlNode& root, Case& c) {
   const auto items = list.elements();
   if (items.empty()) list.fail("at least one material is required");
   for (const YamlNode& m : items) {
-    m.allow_only({"name", "density", "youngs_modulus", "shear_modulus", "poisson_ratio", "preset"});
+    m.allow_only({"name", "density", "youngs_modulus", "shear_modulus", "poisson_ratio", "preset",
+                  "wear_coefficient"});
     // A preset (docs/materials.md) gives every value; the entry may override any of them.
     const std::optional<Material> preset = preset_material(m);
     Material mat = preset.value_or(Material{});
@@ -82,12 +83,23 @@ void read_materials(const YamlNode& root, Case& c) {
     // only ν is overridden.
     const double g_value = g ? g->positive() : (preset ? preset->shear_modulus() : 0.0);
     mat.youngs_modulus = e ? e->positive() : 2.0 * g_value * (1.0 + mat.poisson_ratio);
-    if (preset) c.material_presets.emplace_back(mat.name, m["preset"].text());
+    // A bulk preset's wear coefficient: `calibrated` (the default, consistent with the wear
+    // tester) or `table4` (the paper's Table 4 as printed, read as W in 1/Pa).
+    const bool bulk = preset && find_bulk_material_preset(m["preset"].text()).has_value();
+    bool table4_wear = false;
+    if (const auto w = m.find("wear_coefficient")) {
+      w->check(bulk, "goes with a bulk preset (coal, soybean, corn)");
+      w->check(w->text() == "calibrated" || w->text() == "table4", "must be calibrated or table4");
+      table4_wear = w->text() == "table4";
+    }
+    if (preset) c.material_presets.push_back({mat.name, m["preset"].text(), table4_wear});
     c.echo["materials"].push_back({{"name", mat.name},
                                    {"density", with_unit(mat.density, "kg/m^3")},
                                    {"youngs_modulus", with_unit(mat.youngs_modulus, "Pa")},
                                    {"shear_modulus", with_unit(mat.shear_modulus(), "Pa")},
                                    {"poisson_ratio", mat.poisson_ratio}});
+    if (bulk)
+      c.echo["materials"].back()["wear_coefficient"] = table4_wear ? "table4" : "calibrated";
     c.world.materials.add(std::move(mat));
   }
 }
@@ -96,12 +108,13 @@ void read_materials(const YamlNode& root, Case& c) {
 // (particle–particle), or a bulk preset with a geometry preset (particle–geometry, with the
 // bulk material's wear coefficient). Nothing for other pairs.
 std::optional<Interaction> preset_interaction(const Case& c, MaterialId a, MaterialId b) {
-  auto preset_of = [&c](MaterialId id) -> std::string {
-    for (const auto& [material, preset] : c.material_presets)
-      if (material == c.world.materials[id].name) return preset;
-    return "";
+  auto preset_of = [&c](MaterialId id) -> PresetMaterial {
+    for (const PresetMaterial& p : c.material_presets)
+      if (p.material == c.world.materials[id].name) return p;
+    return {};
   };
-  const std::string pa = preset_of(a), pb = preset_of(b);
+  const PresetMaterial use_a = preset_of(a), use_b = preset_of(b);
+  const std::string &pa = use_a.preset, &pb = use_b.preset;
   const auto bulk_a = find_bulk_material_preset(pa), bulk_b = find_bulk_material_preset(pb);
   if (bulk_a && bulk_b) {
     if (a == b) return bulk_a->particle_particle;
@@ -111,7 +124,8 @@ std::optional<Interaction> preset_interaction(const Case& c, MaterialId a, Mater
   const bool other_is_geometry = find_geometry_material_preset(bulk_a ? pb : pa).has_value();
   if (!bulk || !other_is_geometry) return std::nullopt;
   Interaction x = bulk->particle_geometry;
-  x.archard_coefficient = bulk->wear_coefficient;
+  x.archard_coefficient =
+      (bulk_a ? use_a : use_b).table4_wear ? bulk->table4_wear_coefficient : bulk->wear_coefficient;
   return x;
 }
 

@@ -16,7 +16,7 @@ namespace chutewear {
 struct WearTesterParams {
   std::string name = "wear-tester";
   TesterGrains grains;
-  double archard_reference = 0.0;  ///< W of the run [1/Pa]; default the preset's Table 4 W
+  double archard_reference = 0.0;  ///< W of the run [1/Pa]; default the preset's W
   double disc_diameter = 0.150;    ///< paper 150 mm
   double disc_thickness = 0.005;   ///< not in the paper
   double spacing = 0.080;          ///< between discs, paper 80 mm: the slice simulated

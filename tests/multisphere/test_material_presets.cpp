@@ -17,7 +17,8 @@ struct Expected {
 };
 
 TEST(MaterialPresets, BulkPresetsCarryThePapersNumbers) {
-  // Table 2 (ρ, ν, e), Table 3 (μ), Table 4 (W), Figure 4 text (length), typed from the paper.
+  // Table 2 (ρ, ν, e), Table 3 (μ), Table 4 (as printed), Figure 4 text (length), typed from
+  // the paper.
   const Expected rows[] = {
       {"coal", 1500, 0.3, 0.2, 0.42, 0.012, 0.47, 0.018, 8.658e-12, 6e-3},
       {"soybean", 2000, 0.25, 0.1, 0.34, 0.009, 0.34, 0.015, 5.364e-12, 4e-3},
@@ -36,8 +37,26 @@ TEST(MaterialPresets, BulkPresetsCarryThePapersNumbers) {
     EXPECT_EQ(p.particle_particle.rolling_friction, x.mu_r_pp);
     EXPECT_EQ(p.particle_geometry.sliding_friction, x.mu_s_pg);
     EXPECT_EQ(p.particle_geometry.rolling_friction, x.mu_r_pg);
-    EXPECT_EQ(p.wear_coefficient, x.wear);
+    EXPECT_EQ(p.table4_wear_coefficient, x.wear);
     EXPECT_EQ(p.length, x.length);
+  }
+}
+
+TEST(MaterialPresets, WearCoefficientsAreCoalsCalibrationAtTable4sRatios) {
+  // Coal: `chutewear calibrate wear cases/wear-tester/coal.yaml --measured-rate 4.317e-5mm/h`
+  // (docs/materials.md "The wear coefficient"), typed from its calibration.json.
+  const double coal = bulk_material_preset("coal").wear_coefficient;
+  EXPECT_EQ(coal, 8.475e-15);
+  // Soybean and corn: Table 4's ratios to coal (one product and one quotient: 1e-15).
+  EXPECT_NEAR(bulk_material_preset("soybean").wear_coefficient / coal, 5.364 / 8.658, 1e-15);
+  EXPECT_NEAR(bulk_material_preset("corn").wear_coefficient / coal, 6.254 / 8.658, 1e-15);
+  // Table 4 read as W in 1/Pa is 1022 times the tester's; the calibrated values are in the
+  // 1e-15–1e-14 1/Pa that field wear of steel liners under coal implies (REAL-FLOW.md).
+  for (const std::string& name : bulk_material_preset_names()) {
+    const BulkMaterialPreset p = bulk_material_preset(name);
+    EXPECT_NEAR(p.table4_wear_coefficient / p.wear_coefficient, 8.658e-12 / coal, 1e-9);
+    EXPECT_GT(p.wear_coefficient, 1e-15);
+    EXPECT_LT(p.wear_coefficient, 3e-14);
   }
 }
 

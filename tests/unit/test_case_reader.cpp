@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "dem/material_presets.hpp"
 #include "io/case.hpp"
 
 namespace chutewear {
@@ -158,16 +159,56 @@ TEST(CaseReader, PresetsGiveThePapersValuesAndEntriesOverrideThem) {
   // Overrides: the density and ν; G stays the preset's, so E follows ν.
   EXPECT_DOUBLE_EQ(mt[soy].density, 1300.0);
   EXPECT_DOUBLE_EQ(mt[soy].youngs_modulus, 2.0 * 1e6 * 1.3);
-  // Table 3 coal–coal; coal–steel with μs overridden, μr and Table 4's W kept.
+  // Table 3 coal–coal; coal–steel with μs overridden, μr and the preset's W kept: the W
+  // consistent with the wear tester, not Table 4's (docs/materials.md "The wear coefficient").
   EXPECT_DOUBLE_EQ(mt.interaction(coal, coal).sliding_friction, 0.42);
   EXPECT_DOUBLE_EQ(mt.interaction(coal, coal).rolling_friction, 0.012);
   EXPECT_DOUBLE_EQ(mt.interaction(coal, steel).sliding_friction, 0.6);
   EXPECT_DOUBLE_EQ(mt.interaction(coal, steel).rolling_friction, 0.018);
-  EXPECT_DOUBLE_EQ(mt.interaction(coal, steel).archard_coefficient, 8.658e-12);
-  EXPECT_DOUBLE_EQ(mt.interaction(soy, steel).archard_coefficient, 5.364e-12);
+  EXPECT_DOUBLE_EQ(mt.interaction(coal, steel).archard_coefficient,
+                   bulk_material_preset("coal").wear_coefficient);
+  EXPECT_DOUBLE_EQ(mt.interaction(soy, steel).archard_coefficient,
+                   bulk_material_preset("soybean").wear_coefficient);
+  EXPECT_LT(mt.interaction(coal, steel).archard_coefficient, 1e-13);  // far below Table 4's
   // Two different bulk materials: the paper gives no interaction, so none is invented (a case
   // mixing them must give it; the reader says so).
   EXPECT_FALSE(mt.has_interaction(coal, soy));
+}
+
+TEST(CaseReader, WearCoefficientTable4GivesTheValuePrinted) {
+  std::string text = kPresets;
+  text.replace(text.find("{preset: coal}"), 14, "{preset: coal, wear_coefficient: table4}");
+  const Case c = read_case_text(text, "p.yaml");
+  const MaterialTable& mt = c.world.materials;
+  const MaterialId coal = *mt.find("coal"), steel = *mt.find("steel"), soy = *mt.find("soy_wet");
+  EXPECT_EQ(mt.interaction(coal, steel).archard_coefficient, 8.658e-12);  // Table 4, coal
+  // Per material: soybean keeps the calibrated default.
+  EXPECT_EQ(mt.interaction(soy, steel).archard_coefficient,
+            bulk_material_preset("soybean").wear_coefficient);
+  EXPECT_EQ(c.echo["materials"][0]["wear_coefficient"], "table4");
+  EXPECT_EQ(c.echo["materials"][2]["wear_coefficient"], "calibrated");
+  // An interactions entry still overrides either.
+  text.replace(text.find("sliding_friction: 0.6}"), 22,
+               "sliding_friction: 0.6, archard_coefficient: 1e-15}");
+  EXPECT_EQ(
+      read_case_text(text, "p.yaml").world.materials.interaction(coal, steel).archard_coefficient,
+      1e-15);
+}
+
+TEST(CaseReader, WearCoefficientErrorsNameTheKey) {
+  std::string bad = kPresets;
+  bad.replace(bad.find("{preset: coal}"), 14, "{preset: coal, wear_coefficient: paper}");
+  EXPECT_NE(error_of(bad).find(
+                "case.yaml:2: materials[0].wear_coefficient: must be calibrated or table4, got "
+                "'paper'"),
+            std::string::npos)
+      << error_of(bad);
+  std::string steel = kPresets;
+  steel.replace(steel.find("{preset: steel}"), 15, "{preset: steel, wear_coefficient: table4}");
+  EXPECT_NE(error_of(steel).find("case.yaml:3: materials[1].wear_coefficient: goes with a bulk "
+                                 "preset (coal, soybean, corn), got 'table4'"),
+            std::string::npos)
+      << error_of(steel);
 }
 
 TEST(CaseReader, UnknownPresetListsTheValidNames) {
