@@ -41,7 +41,10 @@ walls:
 )";
 
 Case read_scaled_case() {
-  const auto dir = std::filesystem::temp_directory_path() / "chutewear_clump_scale";
+  // One folder per test: CTest runs the tests of this file side by side.
+  const auto dir = std::filesystem::temp_directory_path() /
+                   (std::string("chutewear_clump_scale_") +
+                    ::testing::UnitTest::GetInstance()->current_test_info()->name());
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "pair_mm.csv") << "x,y,z,radius\n-2,0,0,2.5\n2,0,1,2\n";
   std::ofstream(dir / "case.yaml") << kScaledCase;
