@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Format: magic "CHWCKPT", a format version, then each field as raw little-endian bytes,
-// vectors as (uint64 count, elements). Only plain-old-data element types are written.
+// vectors as (uint64 count, elements), and last the FNV-1a 64-bit hash of all bytes before it.
+// Only plain-old-data element types are written.
 #include "io/checkpoint.hpp"
 
 #include <array>
@@ -16,7 +17,22 @@ namespace chutewear {
 namespace {
 
 constexpr char kMagic[8] = "CHWCKPT";
-constexpr std::uint32_t kVersion = 5;
+constexpr std::uint32_t kVersion = 6;
+
+// FNV-1a, 64 bits (Fowler, Noll & Vo; IETF draft-eastlake-fnv): each step h ← (h ⊕ byte) · p
+// is a bijection of h for a given byte, and a changed byte changes that step's result, so any
+// one damaged byte (or run of damaged bytes inside one 8-byte word of input) changes the hash.
+class Fnv1a {
+ public:
+  void add(const char* data, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i)
+      h_ = (h_ ^ static_cast<unsigned char>(data[i])) * 1099511628211ull;
+  }
+  std::uint64_t value() const { return h_; }
+
+ private:
+  std::uint64_t h_ = 14695981039346656037ull;
+};
 
 template <class Archive, class F>
 void triangle_fields(Archive& a, F& f);
@@ -29,30 +45,39 @@ class Writer {
   template <class T>
   void operator()(const T& v) {
     static_assert(std::is_trivially_copyable_v<T>);
-    out_.write(reinterpret_cast<const char*>(&v), sizeof v);
+    put(reinterpret_cast<const char*>(&v), sizeof v);
   }
   template <class T>
   void operator()(const std::vector<T>& v) {
     static_assert(std::is_trivially_copyable_v<T>);
     (*this)(static_cast<std::uint64_t>(v.size()));
-    out_.write(reinterpret_cast<const char*>(v.data()),
-               static_cast<std::streamsize>(v.size() * sizeof(T)));
+    put(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
   }
   void operator()(const PvdSeries::Frames& frames) {
     (*this)(static_cast<std::uint64_t>(frames.size()));
     for (const auto& [t, f] : frames) {
       (*this)(t);
       (*this)(static_cast<std::uint64_t>(f.size()));
-      out_ << f;
+      put(f.data(), f.size());
     }
   }
   void operator()(const std::vector<TriangleFields>& meshes) {
     (*this)(static_cast<std::uint64_t>(meshes.size()));
     for (const TriangleFields& f : meshes) triangle_fields(*this, f);
   }
+  /// Appends the hash of everything written so far (not itself hashed).
+  void finish() {
+    const std::uint64_t h = hash_.value();
+    out_.write(reinterpret_cast<const char*>(&h), sizeof h);
+  }
 
  private:
+  void put(const char* data, std::size_t n) {
+    hash_.add(data, n);
+    out_.write(data, static_cast<std::streamsize>(n));
+  }
   std::ostream& out_;
+  Fnv1a hash_;
 };
 
 class Reader {
@@ -80,6 +105,17 @@ class Reader {
     for (TriangleFields& f : meshes) triangle_fields(*this, f);
   }
   bool at_end() const { return at_ == bytes_.size(); }
+  /// Drops the trailing hash; false unless it is that of all bytes before it.
+  bool strip_checksum() {
+    std::uint64_t stored = 0;
+    if (bytes_.size() - at_ < sizeof stored) return false;
+    const std::size_t end = bytes_.size() - sizeof stored;
+    std::memcpy(&stored, bytes_.data() + end, sizeof stored);
+    Fnv1a hash;
+    hash.add(bytes_.data(), end);
+    bytes_.resize(end);
+    return hash.value() == stored;
+  }
   [[noreturn]] void truncated() const {
     throw InputError(path_ + ": the checkpoint is truncated or corrupt");
   }
@@ -205,9 +241,9 @@ void fields(Archive& a, C& c) {
 }  // namespace
 
 std::uint64_t fingerprint(const std::string& text) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (unsigned char ch : text) h = (h ^ ch) * 1099511628211ull;
-  return h;
+  Fnv1a h;
+  h.add(text.data(), text.size());
+  return h.value();
 }
 
 void write_checkpoint(const std::string& path, const CheckpointView& c) {
@@ -216,6 +252,7 @@ void write_checkpoint(const std::string& path, const CheckpointView& c) {
     w(kMagic);
     w(kVersion);
     fields(w, c);
+    w.finish();
   });
 }
 
@@ -239,6 +276,10 @@ Checkpoint read_checkpoint(const std::string& path) {
   r(version);
   if (version != kVersion)
     throw InputError(path + ": checkpoint of another format version; rerun from the start");
+  if (!r.strip_checksum())
+    throw InputError(path +
+                     ": the checkpoint is damaged (its checksum does not match its content); "
+                     "it cannot be resumed: run the case afresh");
   Checkpoint c;
   fields(r, c);
   if (!r.at_end()) r.truncated();

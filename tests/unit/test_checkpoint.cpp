@@ -62,5 +62,29 @@ TEST(Checkpoint, TruncatedOrForeignFilesAreInputErrors) {
   EXPECT_THROW(read_checkpoint(path), InputError);
 }
 
+// Any one damaged byte is refused by the checksum (issue 20, item 10): a flipped bit in the
+// particles, in the coupling state near the end, and in the stored hash itself.
+TEST(Checkpoint, DamagedBytesAreRefused) {
+  const std::string path = testing::TempDir() + "/chw_ckpt_damaged.bin";
+  write_checkpoint(path, sample());
+  const auto size = static_cast<std::streamoff>(std::filesystem::file_size(path));
+  for (const std::streamoff at : {std::streamoff{40}, size / 2, size - 20, size - 1}) {
+    write_checkpoint(path, sample());
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekg(at);
+    const char byte = static_cast<char>(f.get());
+    f.seekp(at);
+    f.put(static_cast<char>(byte ^ 0x10));
+    f.close();
+    try {
+      read_checkpoint(path);
+      ADD_FAILURE() << "a checkpoint damaged at byte " << at << " was read";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("damaged"), std::string::npos) << e.what();
+    }
+  }
+  std::filesystem::remove(path);
+}
+
 }  // namespace
 }  // namespace chutewear
