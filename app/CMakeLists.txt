@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 target_sources(chutewear_cli PRIVATE main.cpp run_command.cpp fem_command.cpp report_command.cpp
                                      sweep_command.cpp child_process.cpp mpi_work_queue.cpp
-                                     calibrate_command.cpp)
+                                     calibrate_command.cpp omp_wait_policy.cpp)
 # MPI (Debian's libopenmpi-dev) for `mpirun chutewear sweep`; without it a sweep runs on one
 # machine and says so under mpirun.
 # The C API through the C++ compiler (the project enables no C); the deprecated C++ bindings

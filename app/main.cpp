@@ -3,8 +3,9 @@
 // exit codes: 0 ok, 1 run failure, 2 bad input, 130 interrupted).
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <iostream>
-#include <thread>
+#include <string>
 
 #include "app/calibrate_command.hpp"
 #include "app/fem_command.hpp"
@@ -12,6 +13,37 @@
 #include "app/run_command.hpp"
 #include "app/sweep_command.hpp"
 #include "core/error.hpp"
+#include "dem/parallel.hpp"
+
+namespace {
+
+// CLI11's PositiveNumber lets NaN through and prints its upper bound, DBL_MAX, in full.
+const CLI::Validator kPositiveCount(
+    [](const std::string& text) -> std::string {
+      std::size_t end = 0;
+      long long n = 0;
+      try {
+        n = std::stoll(text, &end);
+      } catch (const std::exception&) {
+      }
+      return end == text.size() && n >= 1 ? "" : "must be a whole number ≥ 1, got '" + text + "'";
+    },
+    "INT ≥ 1");
+const CLI::Validator kPositiveSeconds(
+    [](const std::string& text) -> std::string {
+      std::size_t end = 0;
+      double v = 0.0;
+      try {
+        v = std::stod(text, &end);
+      } catch (const std::exception&) {
+      }
+      return end == text.size() && std::isfinite(v) && v > 0.0
+                 ? ""
+                 : "must be a finite number of seconds > 0, got '" + text + "'";
+    },
+    "SECONDS > 0");
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace chutewear::app;
@@ -27,9 +59,11 @@ int main(int argc, char** argv) {
   run_cmd->add_option("case", run.case_path,
                       "case file (YAML); default: the bundled transfer chute (coal, 3 m/s, 30°)");
   run_cmd->add_option("--out", run.out_dir, "output folder (default: results/<case name>)");
-  run.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  run_cmd->add_option("--threads", run.threads, "OpenMP threads")
-      ->check(CLI::PositiveNumber)
+  run.threads = chutewear::available_cores();
+  run_cmd
+      ->add_option("--threads", run.threads,
+                   "OpenMP threads (default: the cores this process may use: affinity, cgroup)")
+      ->check(kPositiveCount)
       ->capture_default_str();
   run_cmd->add_flag("--quiet,-q", run.quiet, "no progress display");
   run_cmd->add_flag("--resume", run.resume,
@@ -37,7 +71,7 @@ int main(int argc, char** argv) {
   run_cmd
       ->add_option("--checkpoint-every", run.checkpoint_seconds,
                    "wall-clock seconds between checkpoints")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositiveSeconds)
       ->capture_default_str();
   run_cmd->add_flag("--no-report", run.no_report,
                     "do not write the report of a chute case (chutewear report)");
@@ -59,11 +93,11 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("study", sweep.study_path, "study file (YAML)")->required();
   sweep_cmd->add_option("--out", sweep.out_dir, "study folder (default: results/<study name>)");
   sweep_cmd->add_option("--threads-per-case", sweep.threads_per_case, "OpenMP threads per case")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositiveCount);
   sweep_cmd
       ->add_option("--parallel", sweep.parallel_cases,
                    "cases at a time on this machine (default: cores / threads per case)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositiveCount);
   sweep_cmd->add_flag("--quiet,-q", sweep.quiet, "no progress lines");
 
   std::string report_dir, report_out;

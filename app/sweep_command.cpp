@@ -14,6 +14,7 @@
 
 #include "app/child_process.hpp"
 #include "app/mpi_work_queue.hpp"
+#include "dem/parallel.hpp"
 #include "study/study_spec.hpp"
 #include "study/study_table.hpp"
 
@@ -122,7 +123,7 @@ int run_sweep_command(const SweepArgs& args) {
   const std::string dir = args.out_dir.empty() ? "results/" + study.name : args.out_dir;
   const int threads =
       args.threads_per_case > 0 ? args.threads_per_case : study.run.threads_per_case;
-  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int cores = available_cores();
   int slots = args.parallel_cases > 0 ? args.parallel_cases : study.run.parallel_cases;
   if (slots == 0) slots = std::max(1, cores / threads);
   validate_cases(study, dir);

@@ -5,6 +5,8 @@
 #include <omp.h>
 
 #include <cstddef>
+#include <optional>
+#include <string_view>
 
 namespace chutewear {
 
@@ -23,5 +25,14 @@ inline constexpr std::ptrdiff_t kMinParallel = 1024;
 inline int threads_for(std::size_t n) {
   return n > static_cast<std::size_t>(kMinParallel) ? omp_get_max_threads() : 1;
 }
+
+/// The cores this process may use, the default thread count: the CPUs of its affinity mask
+/// (sched_getaffinity: taskset, numactl, a batch system's binding), capped by the CPU quota of
+/// its cgroup v2 and every parent (cpu.max; a container's --cpus). At least 1.
+int available_cores();
+
+/// The whole cores a cgroup v2 `cpu.max` text allows: ⌊quota / period⌋, at least 1; nullopt
+/// for "max" (no limit) or text that is not "QUOTA PERIOD".
+std::optional<int> cgroup_quota_cores(std::string_view cpu_max);
 
 }  // namespace chutewear
