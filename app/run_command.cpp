@@ -13,6 +13,7 @@
 #include "core/diagnostics.hpp"
 #include "io/case.hpp"
 #include "run/case_runner.hpp"
+#include "run/chute_coupling.hpp"
 
 namespace chutewear::app {
 namespace {
@@ -95,6 +96,9 @@ int check_command(const std::string& case_path) {
   const Case c = read_case(case_path);
   Diagnostics diag;
   const TimeStepChoice ts = choose_time_step(c, diag);
+  // The chute's plate FEM, built as a run builds it: refuses a moving or curved chute and a
+  // plate whose stiffness matrix is singular.
+  if (c.chute) ChuteCoupling(c, ts.dt, "");
   std::cout << case_path << ": valid. " << c.world.particles.size() << " particles, "
             << c.world.bodies.size() << " clumps, " << c.world.walls.size() << " planes, "
             << c.world.meshes.size() << " meshes, " << c.factories.size() << " factories, "

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "core/error.hpp"
 #include "fem/constraints.hpp"
@@ -62,7 +63,7 @@ fem::Voigt rotate_voigt(const fem::Voigt& s, const Eigen::Matrix3d& r, double sh
 
 ChuteFem::ChuteFem(const TriangleMesh& mesh, const ChuteFemSpec& spec, const std::string& source) {
   auto fail = [&](const std::string& what) {
-    throw InputError(source + ": coupling: chute mesh '" + mesh.name() + "' " + what);
+    throw InputError(source + ": chute.mesh: '" + mesh.name() + "' " + what);
   };
   if (mesh.num_triangles() == 0) fail("has no triangles");
   if (!(spec.plate_thickness > 0.0) || !(spec.liner_thickness >= 0.0))
@@ -173,7 +174,20 @@ ChuteFem::ChuteFem(const TriangleMesh& mesh, const ChuteFemSpec& spec, const std
       for (const char* side : sides_ends) supports.fix(fem_mesh_.node_sets.at(side));
       break;
   }
-  solver_.emplace(fem_mesh_, materials_, supports);
+  try {
+    solver_.emplace(fem_mesh_, materials_, supports);
+  } catch (const InputError& e) {
+    std::ostringstream msg;
+    msg << source << ": chute: the plate under mesh '" << mesh.name() << "' (plate: thickness "
+        << spec.plate_thickness << " m, youngs_modulus " << spec.plate.youngs_modulus
+        << " Pa; liner: thickness " << spec.liner_thickness << " m, youngs_modulus "
+        << spec.liner.youngs_modulus << " Pa; supports: "
+        << (spec.support == ChuteSupport::clamped_edges            ? "clamped_edges"
+            : spec.support == ChuteSupport::simply_supported_edges ? "simply_supported_edges"
+                                                                   : "clamped_ends")
+        << "; elements " << nx_ << " x " << ny_ << " x " << nz_ << "): " << e.what();
+    throw InputError(msg.str());
+  }
 
   for (std::size_t t = 0; t < mesh.num_triangles(); ++t) {
     const auto c = mesh.corners(TriangleId(static_cast<std::uint32_t>(t)));

@@ -146,9 +146,11 @@ bool ParticleFactory::wants_more(double due_mass) const {
 
 InsertionBatch ParticleFactory::insert(double time, std::span<const Vec3> existing_x,
                                        std::span<const double> existing_r,
-                                       const WallOverlapTest& overlaps_walls) {
+                                       const WallOverlapTest& overlaps_walls,
+                                       const StopTest& stop_requested) {
   InsertionBatch batch;
   if (!is_due(time)) return batch;
+  const FactoryState before = state_;  // restored when the event is cancelled
   if (existing_x.size() != existing_r.size())
     throw RunError(label(spec_) + ": existing_x and existing_r differ in length");
   const double due = mass_due(time);
@@ -182,6 +184,12 @@ InsertionBatch ParticleFactory::insert(double time, std::span<const Vec3> existi
       bool placed = false;
       Vec3 c;
       for (std::uint32_t a = 0; a < spec_.max_attempts && !placed; ++a) {
+        if (stop_requested && stop_requested()) {
+          state_ = before;
+          InsertionBatch cancelled;
+          cancelled.cancelled = true;
+          return cancelled;
+        }
         ++batch.attempts;
         c = sample_centre(spec_.region, p.radius, state_.rng);
         placed = !grid.overlaps(c, p.radius, gap) &&

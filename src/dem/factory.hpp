@@ -66,6 +66,9 @@ struct InsertionBatch {
   /// True when the event ended with particles still due (attempts exhausted): the deficit is
   /// carried to the next event and counted in FactoryState::shortfall_events.
   bool shortfall = false;
+  /// True when a stop request ended the event: the batch is empty and the factory's state is
+  /// the one before the call, so the event reruns in full when called again (a resumed run).
+  bool cancelled = false;
 };
 
 /// The complete mutable state of a factory, plain data for checkpoints: restoring it with
@@ -86,6 +89,8 @@ struct FactoryState {
 
 /// Tells whether a sphere (centre [m], radius [m]) would overlap a wall. Empty: no walls.
 using WallOverlapTest = std::function<bool(const Vec3& centre, double radius)>;
+/// Tells whether the user asked the run to stop (Ctrl-C). Empty: never.
+using StopTest = std::function<bool()>;
 
 /// A stateful factory. Call insert() as often as convenient (every step is fine): it works only
 /// at insertion events and otherwise returns an empty batch at once.
@@ -102,10 +107,13 @@ class ParticleFactory {
   /// neither the existing spheres (centres existing_x [m], radii existing_r [m], same length),
   /// nor the ones placed in this call, nor a wall (overlaps_walls). Positions are tried up to
   /// max_attempts times per particle; if one cannot be placed, the event stops and reports a
-  /// shortfall. The spans are read during the call only.
+  /// shortfall. The spans are read during the call only. `stop_requested` is asked before
+  /// every attempt: a long first event (thousands of particles, each tried against the walls)
+  /// then still honours Ctrl-C, returning a cancelled batch.
   InsertionBatch insert(double time, std::span<const Vec3> existing_x,
                         std::span<const double> existing_r,
-                        const WallOverlapTest& overlaps_walls = {});
+                        const WallOverlapTest& overlaps_walls = {},
+                        const StopTest& stop_requested = {});
 
   /// Mass the rate asks for up to `time`: mass_rate · (min(time, end) − start)⁺ [kg]; 0 without
   /// a rate.

@@ -4,3 +4,4 @@ target_sources(chutewear PRIVATE yaml_reader.cpp case_reader.cpp vtk_writer.cpp 
                                  transfer_chute_scenario.cpp transfer_chute_params.cpp belt_capacity.cpp scenarios.cpp disc_tester_scenario.cpp
                                  wear_tester_scenario.cpp
                                  factory_reader.cpp)
+target_sources(chutewear PRIVATE output_folder.cpp)

@@ -19,6 +19,7 @@
 #include "io/factory_reader.hpp"
 #include "io/json_units.hpp"
 #include "io/mesh_wall_reader.hpp"
+#include "io/output_folder.hpp"
 #include "io/scenarios.hpp"
 #include "io/yaml_reader.hpp"
 
@@ -673,7 +674,8 @@ Case parse(const YamlNode& root, const std::string& file) {
                    "wear", "outputs", "chute"});
   Case c;
   c.file = file;
-  c.name = root.has("name") ? root["name"].text() : std::filesystem::path(file).stem().string();
+  c.name = root.has("name") ? read_folder_name(root["name"])
+                            : std::filesystem::path(file).stem().string();
   c.echo["name"] = c.name;
   read_materials(root, c);
   read_interactions(root, c);

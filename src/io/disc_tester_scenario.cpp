@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "dem/material_presets.hpp"
+#include "io/output_folder.hpp"
 #include "io/yaml_text.hpp"
 
 namespace chutewear {
@@ -94,7 +95,7 @@ DiscTesterParams read_disc_tester(const YamlNode& root) {
   root.allow_only({"scenario", "name", "material", "particle", "coefficients", "rig", "end_time",
                    "measure", "calibration"});
   DiscTesterParams p;
-  if (const auto n = root.find("name")) p.name = n->text();
+  if (const auto n = root.find("name")) p.name = read_folder_name(*n);
   p.grains = read_tester_grains(root, p.grains.material);
   const YamlNode rig = root.find("rig") ? root["rig"] : YamlNode::load_string("{}", root.file());
   read_rig(rig, p);

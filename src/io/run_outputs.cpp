@@ -210,6 +210,7 @@ void RunOutputs::write_timeseries_row(const Solver& solver, const World& world,
   }
   row << '\n';
   timeseries_ << row.str() << std::flush;
+  if (!timeseries_) throw RunError(dir_ + "/timeseries.csv: write failed (disk full?)");
 }
 
 void RunOutputs::write_trace(const Solver& solver, const World& world) {

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "dem/material_presets.hpp"
+#include "io/output_folder.hpp"
 #include "io/yaml_text.hpp"
 
 namespace chutewear {
@@ -45,7 +46,7 @@ WearTesterParams read_wear_tester(const YamlNode& root) {
   root.allow_only({"scenario", "name", "material", "particle", "coefficients", "archard_reference",
                    "rig", "end_time", "steady_from", "calibration"});
   WearTesterParams p;
-  if (const auto n = root.find("name")) p.name = n->text();
+  if (const auto n = root.find("name")) p.name = read_folder_name(*n);
   p.grains = read_tester_grains(root, p.grains.material);
   p.archard_reference = bulk_material_preset(p.grains.material).wear_coefficient;
   if (const auto v = root.find("archard_reference")) p.archard_reference = v->positive();

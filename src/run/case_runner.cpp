@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <optional>
 #include <sstream>
 
@@ -13,6 +14,7 @@
 #include "dem/solver.hpp"
 #include "io/checkpoint.hpp"
 #include "io/json_units.hpp"
+#include "io/output_folder.hpp"
 #include "io/run_outputs.hpp"
 #include "run/chute_answer.hpp"
 #include "run/chute_coupling.hpp"
@@ -123,11 +125,11 @@ class PhaseClock {
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
 
-}  // namespace
-
-nlohmann::json run_case(Case& c, const RunOptions& options, Diagnostics& diag) {
-  omp_set_num_threads(options.threads);
-  const TimeStepChoice ts = choose_time_step(c, diag);
+// The run proper, once the case is checked and its output folder locked: `coupling` is the
+// chute's (built and checked before anything was written), without its files opened.
+nlohmann::json run_in_folder(Case& c, const RunOptions& options, Diagnostics& diag,
+                             const TimeStepChoice& ts, std::optional<ChuteCoupling>& coupling,
+                             double fem_setup) {
   const double dt = ts.dt;
   c.world.wear.window_steps = std::max<std::uint64_t>(
       1, static_cast<std::uint64_t>(std::llround(c.wear.averaging_window / dt)));
@@ -171,13 +173,8 @@ nlohmann::json run_case(Case& c, const RunOptions& options, Diagnostics& diag) {
   }
   // The coupled chute: every interval starts from a snapshot it can be rerun from.
   const bool coupled = c.chute && c.chute->mode != CouplingMode::none;
-  std::optional<ChuteCoupling> coupling;
-  const auto fem_setup_start = std::chrono::steady_clock::now();
-  if (c.chute)
-    coupling.emplace(c, dt, options.out_dir, resumed ? resumed->coupling : CouplingState{},
-                     resumed.has_value());
-  const double fem_setup =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - fem_setup_start).count();
+  if (coupling)
+    coupling->open_outputs(resumed ? resumed->coupling : CouplingState{}, resumed.has_value());
   std::optional<Checkpoint> snapshot;
   const std::uint64_t first_step = run.solver->step_count();
   if (!resumed) {
@@ -230,6 +227,8 @@ nlohmann::json run_case(Case& c, const RunOptions& options, Diagnostics& diag) {
     run.out->flush();
     return fit_chute_wear_rate(c, options.out_dir).steady;
   };
+  bool mid_step = false;  // stopped inside an insertion event: keep the last checkpoint
+  const StopTest stop_requested = [&options] { return options.stop && options.stop->load(); };
   auto progress = [&](Clock::time_point now) {
     if (!options.on_progress) return;
     options.on_progress({run.solver->step_count() - first_step, total_steps - first_step,
@@ -245,7 +244,10 @@ nlohmann::json run_case(Case& c, const RunOptions& options, Diagnostics& diag) {
     }
     Solver& solver = *run.solver;
     RunOutputs& out = *run.out;
-    if (!sources.empty()) sources.apply(solver, c.world, diag);
+    if (!sources.empty() && !sources.apply(solver, c.world, diag, stop_requested)) {
+      interrupted = mid_step = true;
+      break;
+    }
     phases.charge(phases.sources);
     particle_steps += static_cast<double>(c.world.particles.size());
     solver.step();
@@ -322,7 +324,10 @@ nlohmann::json run_case(Case& c, const RunOptions& options, Diagnostics& diag) {
   // run's: the start of the interval in progress), so a resumed run writes exactly the rows and
   // frames an uninterrupted one would have.
   if (coupled && !interrupted) take_snapshot();
-  checkpoint(end);
+  if (mid_step)
+    run.out->flush();
+  else
+    checkpoint(end);
   progress(end);
 
   nlohmann::json summary = {
@@ -363,6 +368,46 @@ nlohmann::json run_case(Case& c, const RunOptions& options, Diagnostics& diag) {
   summary["warnings"] = diag.warnings();
   out.write_summary(summary);
   return summary;
+}
+
+// After a run failed (a full disk, a failed FEM solve): removes the temporary files it left and
+// says in summary.json why it stopped; when even that cannot be written, the RunError says so.
+void record_failure(const Case& c, const std::string& dir, const std::string& error) {
+  remove_temporaries(dir);
+  const nlohmann::json summary = {
+      {"status", "failed"},
+      {"case_file", c.file},
+      {"error", error},
+      {"resumable", std::filesystem::exists(checkpoint_path(dir))},
+  };
+  try {
+    write_file_atomically(dir + "/summary.json", summary.dump(2) + "\n");
+  } catch (const std::exception& e) {
+    remove_temporaries(dir);
+    throw RunError(error + " (and summary.json could not record it: " + e.what() + ")");
+  }
+}
+
+}  // namespace
+
+nlohmann::json run_case(Case& c, const RunOptions& options, Diagnostics& diag) {
+  omp_set_num_threads(options.threads);
+  // Everything that can refuse the case runs before the output folder is touched.
+  const TimeStepChoice ts = choose_time_step(c, diag);
+  std::optional<ChuteCoupling> coupling;
+  const auto fem_setup_start = std::chrono::steady_clock::now();
+  if (c.chute) coupling.emplace(c, ts.dt, options.out_dir);
+  const double fem_setup =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - fem_setup_start).count();
+  const OutputFolderLock lock(options.out_dir);
+  try {
+    return run_in_folder(c, options, diag, ts, coupling, fem_setup);
+  } catch (const InputError&) {
+    throw;  // a checkpoint that does not fit the case: the folder stays as it was
+  } catch (const std::exception& e) {
+    record_failure(c, options.out_dir, e.what());
+    throw;
+  }
 }
 
 }  // namespace chutewear

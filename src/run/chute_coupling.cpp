@@ -30,21 +30,29 @@ double max_norm(const std::vector<Vec3>& v) {
 
 }  // namespace
 
-ChuteCoupling::ChuteCoupling(const Case& c, double dt, const std::string& out_dir,
-                             const CouplingState& state, bool resume)
+ChuteCoupling::ChuteCoupling(const Case& c, double dt, const std::string& out_dir)
     : settings_(*c.chute),
       out_dir_(out_dir),
       fem_(c.world.meshes[c.chute->mesh_index].mesh(), c.chute->fem, c.file),
       world_mesh_(fem_.world_mesh()),
-      state_(state),
-      fem_pvd_(out_dir + "/fem.pvd", state.fem_frames) {
+      fem_pvd_(out_dir + "/fem.pvd") {
   const MeshWall& wall = c.world.meshes[settings_.mesh_index];
-  if (norm(wall.motion().velocity) > 0.0 || wall.motion().angular_speed != 0.0)
-    throw InputError(c.file + ": chute: mesh '" + wall.name() +
-                     "' moves; the coupled chute must be a fixed wall");
+  const Vec3 v = wall.motion().velocity;
+  if (norm(v) > 0.0 || wall.motion().angular_speed != 0.0) {
+    std::ostringstream msg;
+    msg << c.file << ": chute.mesh: '" << wall.name() << "' moves (velocity (" << v.x << ", " << v.y
+        << ", " << v.z << ") m/s, angular speed " << wall.motion().angular_speed
+        << " rad/s); the coupled chute must be a fixed wall";
+    throw InputError(msg.str());
+  }
   interval_steps_ =
       std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(settings_.interval / dt)));
-  const std::string path = out_dir + "/coupling.csv";
+}
+
+void ChuteCoupling::open_outputs(const CouplingState& state, bool resume) {
+  state_ = state;
+  fem_pvd_ = PvdSeries(out_dir_ + "/fem.pvd", state.fem_frames);
+  const std::string path = out_dir_ + "/coupling.csv";
   if (resume) {
     truncate_csv_after(path, state.interval_start_step);
     csv_.open(path, std::ios::app);

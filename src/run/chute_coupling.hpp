@@ -23,10 +23,13 @@ namespace chutewear {
 /// class says when an interval ends and whether its pass is accepted.
 class ChuteCoupling {
  public:
-  /// Builds and factorises the chute plate. `resume`: continue fem.pvd and coupling.csv of
-  /// `out_dir` from `state` (rows written after it are dropped), else start them afresh.
-  ChuteCoupling(const Case& c, double dt, const std::string& out_dir, const CouplingState& state,
-                bool resume);
+  /// Builds and factorises the chute plate and checks that the chute is a fixed wall; writes
+  /// nothing, so a run checks its chute before it creates its output folder. Throws InputError
+  /// naming the case file and the key.
+  ChuteCoupling(const Case& c, double dt, const std::string& out_dir);
+  /// Starts fem.pvd and coupling.csv in the output folder, or (`resume`) continues them from
+  /// `state`, dropping the coupling.csv rows written after it.
+  void open_outputs(const CouplingState& state, bool resume);
 
   /// Steps of DEM per coupling interval.
   std::uint64_t interval_steps() const { return interval_steps_; }

@@ -35,7 +35,8 @@ bool ParticleSources::overlaps_walls(const World& world, double time, const Vec3
   return false;
 }
 
-void ParticleSources::apply(Solver& solver, World& world, Diagnostics& diag) {
+bool ParticleSources::apply(Solver& solver, World& world, Diagnostics& diag,
+                            const StopTest& stop_requested) {
   const double t = solver.time();
   Particles& p = world.particles;
   bool added = false;
@@ -43,7 +44,12 @@ void ParticleSources::apply(Solver& solver, World& world, Diagnostics& diag) {
     ParticleFactory& factory = factories_[f];
     if (!factory.is_due(t)) continue;
     const InsertionBatch batch = factory.insert(
-        t, p.x, p.radius, [&](const Vec3& c, double r) { return overlaps_walls(world, t, c, r); });
+        t, p.x, p.radius, [&](const Vec3& c, double r) { return overlaps_walls(world, t, c, r); },
+        stop_requested);
+    if (batch.cancelled) {
+      if (added) solver.on_particles_added();  // the earlier factories' particles
+      return false;
+    }
     for (const Insertion& ins : batch.particles) {
       if (!clumps_[f]) {
         p.add(sphere_spec(ins), factory.spec().density);
@@ -65,14 +71,14 @@ void ParticleSources::apply(Solver& solver, World& world, Diagnostics& diag) {
   if (added) solver.on_particles_added();
   if (outflows_.empty() || t < static_cast<double>(state_.next_outflow_check) * outflow_interval_ -
                                    0.5 * solver.settings().dt)
-    return;
+    return true;
   ++state_.next_outflow_check;
   std::vector<std::uint32_t> doomed;
   for (OutflowRegion& o : outflows_) {
     const OutflowBatch b = o.collect(p.x, p.mass);
     doomed.insert(doomed.end(), b.indices.begin(), b.indices.end());
   }
-  if (doomed.empty()) return;
+  if (doomed.empty()) return true;
   // A particle inside two regions is counted by both regions' totals but deleted once; a clump
   // leaves whole when one of its sub-spheres does.
   std::sort(doomed.begin(), doomed.end());
@@ -89,6 +95,7 @@ void ParticleSources::apply(Solver& solver, World& world, Diagnostics& diag) {
     }
   }
   solver.remove_particles(doomed);
+  return true;
 }
 
 const SourcesState& ParticleSources::state() {

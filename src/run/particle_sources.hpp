@@ -24,8 +24,11 @@ class ParticleSources {
 
   bool empty() const { return factories_.empty() && outflows_.empty(); }
   /// Runs the insertion events and outflow checks due at the solver's time, then tells the
-  /// solver about the changed particles. Warns once per factory when it falls short.
-  void apply(Solver& solver, World& world, Diagnostics& diag);
+  /// solver about the changed particles. Warns once per factory when it falls short. Returns
+  /// false when `stop_requested` turned true during an insertion event: that factory is as it
+  /// was, but earlier factories of this call may have added particles, so the state is part-way
+  /// through a step and must not be checkpointed (the run resumes from its last checkpoint).
+  bool apply(Solver& solver, World& world, Diagnostics& diag, const StopTest& stop_requested = {});
 
   /// The state to checkpoint (with the factories' and outflows' current states).
   const SourcesState& state();

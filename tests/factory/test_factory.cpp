@@ -271,6 +271,34 @@ TEST(ParticleFactory, SameSeedSameInsertionsAndCheckpointsContinueBitForBit) {
   EXPECT_FALSE(a[0].position == d[0].position);
 }
 
+// A stop request (Ctrl-C) during an event ends it at once with an empty, cancelled batch and the
+// factory's state as before the call, so the event, called again, places exactly what an
+// uninterrupted one does (a resumed run stays bit for bit the same).
+TEST(ParticleFactory, AStopRequestCancelsTheEventAndLeavesTheStateUnchanged) {
+  FactorySpec s = feed_spec();
+  s.mass_rate.reset();
+  s.end_time.reset();
+  s.count = 200;
+  s.start_time = 0.0;
+  ParticleFactory whole(s), stopped(s);
+  const InsertionBatch expected = whole.insert(0.0, {}, {});
+  ASSERT_EQ(expected.particles.size(), 200u);
+  int asked = 0;
+  const InsertionBatch cancelled =
+      stopped.insert(0.0, {}, {}, {}, [&asked] { return ++asked > 50; });
+  EXPECT_TRUE(cancelled.cancelled);
+  EXPECT_TRUE(cancelled.particles.empty());
+  EXPECT_EQ(asked, 51);  // asked before every attempt, and stopped at the first "yes"
+  EXPECT_EQ(stopped.state().rng, ParticleFactory(s).state().rng);
+  EXPECT_EQ(stopped.state().placed_count, 0u);
+  EXPECT_EQ(stopped.state().events, 0u);
+  const InsertionBatch again = stopped.insert(0.0, {}, {});
+  ASSERT_EQ(again.particles.size(), expected.particles.size());
+  for (std::size_t i = 0; i < again.particles.size(); ++i)
+    EXPECT_TRUE(again.particles[i].position == expected.particles[i].position);
+  EXPECT_EQ(stopped.state().rng, whole.state().rng);
+}
+
 TEST(ParticleFactory, ReportsAShortfallWhenTheRegionIsFull) {
   FactorySpec s;
   s.name = "feed";
