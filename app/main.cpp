@@ -9,6 +9,7 @@
 
 #include "app/calibrate_command.hpp"
 #include "app/fem_command.hpp"
+#include "app/omp_wait_policy.hpp"
 #include "app/report_command.hpp"
 #include "app/run_command.hpp"
 #include "app/sweep_command.hpp"
@@ -47,6 +48,7 @@ const CLI::Validator kPositiveSeconds(
 
 int main(int argc, char** argv) {
   using namespace chutewear::app;
+  ensure_wait_policy(argv);
   CLI::App cli{"chutewear: DEM–FEM simulation of conveyor transfer-chute wear"};
   cli.require_subcommand(1);
 

@@ -63,17 +63,18 @@ def wait_for(test, proc, path, seconds=60):
 class Threads(unittest.TestCase):
     def test_program_sets_a_passive_wait_policy(self):
         """libgomp spins at every barrier unless told otherwise, which made 2 threads 2-7x
-        slower than 1 beside a busy process (item 3). The program sets OMP_WAIT_POLICY=PASSIVE
-        for the OpenMP runtime itself (libgomp reports what it uses under OMP_DISPLAY_ENV),
-        and a user's own setting is kept."""
-        r = subprocess.run([BIN, "check", TINY], capture_output=True, text=True,
-                           env=env_without_wait_policy(OMP_DISPLAY_ENV="true"))
-        self.assertEqual(r.returncode, 0, r.stderr)
-        self.assertRegex(r.stderr, r"OMP_WAIT_POLICY = 'PASSIVE'")
-        r = subprocess.run([BIN, "check", TINY], capture_output=True, text=True,
-                           env=env_without_wait_policy(OMP_DISPLAY_ENV="true",
-                                                       OMP_WAIT_POLICY="ACTIVE"))
-        self.assertRegex(r.stderr, r"OMP_WAIT_POLICY = 'ACTIVE'")
+        slower than 1 beside a busy process (item 3). The program makes it wait passively:
+        libgomp reports the spin count it uses under OMP_DISPLAY_ENV=verbose (300000 by
+        default, 0 when passive); a user's own setting is kept."""
+        def spin_count(**env):
+            r = subprocess.run([BIN, "check", TINY], capture_output=True, text=True,
+                               env=env_without_wait_policy(OMP_DISPLAY_ENV="verbose", **env))
+            self.assertEqual(r.returncode, 0, r.stderr)
+            # The last report: the program's own start, after it set the policy and restarted.
+            return re.findall(r"GOMP_SPINCOUNT = '(\d+)'", r.stderr)[-1]
+        self.assertEqual(spin_count(), "0")
+        self.assertEqual(spin_count(OMP_WAIT_POLICY="ACTIVE"), "30000000000")
+        self.assertEqual(spin_count(GOMP_SPINCOUNT="10000"), "10000")
 
     def test_default_thread_count_follows_the_affinity_mask(self):
         """A process bound to one core (taskset, a batch system) runs one thread by default."""
