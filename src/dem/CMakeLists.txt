@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
-target_sources(chutewear PRIVATE material.cpp particles.cpp neighbor_list.cpp time_step.cpp
-                                 solver.cpp solver_order.cpp spatial_order.cpp timed_blocks.cpp fill.cpp overlap_check.cpp mesh_wall.cpp
+target_sources(chutewear PRIVATE material.cpp hertz_damping.cpp particles.cpp neighbor_list.cpp
+                                 time_step.cpp solver.cpp solver_order.cpp spatial_order.cpp
+                                 timed_blocks.cpp fill.cpp overlap_check.cpp mesh_wall.cpp
                                  mesh_candidates.cpp)
 target_sources(chutewear PRIVATE insertion_region.cpp size_distribution.cpp size_classes.cpp factory.cpp
                                  outflow.cpp)

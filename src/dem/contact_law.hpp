@@ -4,7 +4,9 @@
 // particle–particle and particle–wall contacts; the caller fills the frame.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <variant>
 
 #include "core/vec3.hpp"
@@ -37,25 +39,39 @@ struct ContactHistory {
 
 /// Forces and torques of one contact, and the quantities wall accumulators need.
 struct ContactResult {
-  Vec3 force;                         ///< total force on i [N] (−force acts on j)
-  Vec3 torque_i;                      ///< torque on i about its centre [N·m]
-  Vec3 torque_j;                      ///< torque on j about its centre [N·m]
-  double normal_force = 0.0;          ///< signed total normal force, > 0 repulsive [N]
-  double elastic_normal_force = 0.0;  ///< the Hertz (spring) part of it [N]
+  Vec3 force;     ///< total force on i [N] (−force acts on j)
+  Vec3 torque_i;  ///< torque on i about its centre [N·m]
+  Vec3 torque_j;  ///< torque on j about its centre [N·m]
+  /// The compressive normal force max(Fn, 0) [N], Fn the damped total (> 0 repulsive): what
+  /// the Coulomb cap, the EPSD cap and the wall's wear and energies use. Only `force` carries
+  /// the pull of the `edem` damping's tensile end.
+  double normal_force = 0.0;
+  double elastic_normal_force = 0.0;  ///< the Hertz (spring) part of Fn [N]
   Vec3 tangential_force;              ///< tangential part of `force` [N]
   Vec3 v_tangential;                  ///< tangential relative velocity at the contact [m/s]
   bool sliding = false;               ///< Coulomb limit reached this step
 };
 
-/// Options shared by all contacts.
-struct ContactOptions {
-  /// Clamp the total normal force at ≥ 0. Off by default: the β/√(5/6) damping reproduces the
-  /// input restitution only if the force may turn tensile before separation (PHYSICS.md A3, C3).
-  bool clamp_tension = false;
+/// The normal dashpot and whether the normal force may pull (docs/physics.md, "Normal damping").
+enum class NormalDamping : std::uint8_t {
+  /// Fn = max(0, …) with the dashpot 2ζ √(Sn m*), ζ solved for e once per pair
+  /// (hertz_damping.hpp; Thornton, Cummins & Cleary 2013): the input e, and no pull.
+  no_tension,
+  /// The dashpot −2√(5/6) β √(Sn m*) of EDEM and LIGGGHTS (PHYSICS.md A3): the input e, but
+  /// the force turns tensile at the end of each impact.
+  edem,
+  /// The same dashpot, Fn clamped at ≥ 0 (LIGGGHTS limitForce): e above the input.
+  edem_clamped,
 };
 
-/// Rolling models share one call: apply(frame, pair, Fn_elastic, Fn_total, kn_secant, dt,
-/// history, result) adds their torques to the result.
+/// Options shared by all contacts.
+struct ContactOptions {
+  NormalDamping normal_damping = NormalDamping::no_tension;
+};
+
+/// Rolling models share one call: apply(frame, pair, Fn_elastic, Fn_compressive, kn_secant, dt,
+/// history, result) adds their torques to the result. Fn_compressive = max(Fn, 0), Fn the
+/// damped total.
 
 /// No rolling resistance.
 struct NoRolling {
@@ -82,19 +98,20 @@ struct ConstantTorqueRolling {
 
 /// Elastic–plastic spring–dashpot rolling resistance, Ai et al. (2011) "Type C" (EPSD), as in
 /// PHYSICS.md A5: kr = 2.25 kn μr² R*², spring torque capped at μr R* |Fn|, viscous term
-/// η·2√(Ir kr) only while the spring is not fully mobilised. Torsion about n is removed.
+/// η·2√(Ir kr) only while the spring is not fully mobilised. Torsion about n is removed. The
+/// cap takes the compressive force: no rolling resistance while the contact pulls.
 struct EpsdRolling {
   static constexpr bool needs_inertia = true;
   static constexpr bool needs_spin_axis = false;
   double damping_ratio = 0.3;  ///< η_r, dimensionless
-  void apply(const ContactFrame& c, const PairCoefficients& p, double, double fn_total,
+  void apply(const ContactFrame& c, const PairCoefficients& p, double, double fn_compressive,
              double kn_secant, double dt, ContactHistory& h, ContactResult& r) const {
     const Vec3 w_rel = c.omega_i - c.omega_j;
     const Vec3 w_t = w_rel - dot(w_rel, c.n) * c.n;
     h.rolling -= dot(h.rolling, c.n) * c.n;  // keep the spring in the tangent plane
     const double kr = 2.25 * kn_secant * p.mu_r * p.mu_r * c.r_eff * c.r_eff;
     h.rolling += (kr * dt) * w_t;
-    const double m_max = std::abs(fn_total) * c.r_eff * p.mu_r;
+    const double m_max = fn_compressive * c.r_eff * p.mu_r;
     Vec3 m = h.rolling;
     const double m_norm = norm(m);
     if (m_norm > m_max) {
@@ -116,11 +133,14 @@ inline constexpr double kSqrtFiveSixths = 0.91287092917527685576;  // √(5/6)
 }
 
 /// Evaluates one Hertz–Mindlin contact and updates its history.
-/// Normal: Fn = 4/3 E* √R* δ^{3/2} − γn vn, γn = −2√(5/6) β √(Sn m*), Sn = 2E*√(R*δ)
-/// (PHYSICS.md A2, A3; EDEM Hertz–Mindlin page). Tangential: Ft = −St ξt − γt vt,
-/// St = 8G*√(R*δ), |Ft| ≤ μs|Fn| for the total (spring + dashpot); at the limit the spring is
-/// reset to −Ft/St (PHYSICS.md A4). ξt is rotated into the current tangent plane keeping its length
-/// (LAMMPS' choice; plain projection would silently shrink it as the contact rolls).
+/// Normal: Fn = 4/3 E* √R* δ^{3/2} − γn vn, Sn = 2E*√(R*δ) (PHYSICS.md A2), with
+/// γn = 2ζ √(Sn m*) and Fn ≥ 0 (no_tension; Thornton, Cummins & Cleary 2013) or
+/// γn = −2√(5/6) β √(Sn m*) (edem, edem_clamped: PHYSICS.md A3, EDEM Hertz–Mindlin page).
+/// Tangential: Ft = −St ξt − γt vt, γt = −2√(5/6) β √(St m*), St = 8G*√(R*δ),
+/// |Ft| ≤ μs max(Fn, 0) for the total (spring + dashpot): no friction while the force pulls;
+/// at the limit the spring is reset to −Ft/St (PHYSICS.md A4). ξt is rotated into the current
+/// tangent plane keeping its length (LAMMPS' choice; plain projection would silently shrink it as
+/// the contact rolls).
 template <class Rolling>
 [[gnu::always_inline]] inline ContactResult evaluate_contact(const ContactFrame& c,
                                                              const PairCoefficients& p,
@@ -134,11 +154,14 @@ template <class Rolling>
   const double sn = 2.0 * p.e_eff * sqrt_rd;
   const double st = 8.0 * p.g_eff * sqrt_rd;
   const double vn = dot(c.v_rel, c.n);
-  const double damping_factor = -2.0 * detail::kSqrtFiveSixths * p.beta;  // ≥ 0
+  const double damping_factor = -2.0 * detail::kSqrtFiveSixths * p.beta;  // ≥ 0, EDEM's
+  const double normal_factor =
+      opt.normal_damping == NormalDamping::no_tension ? 2.0 * p.no_tension_damping : damping_factor;
   const double sqrt_sn_m = std::sqrt(sn * c.m_eff);
-  double fn = fn_elastic - damping_factor * sqrt_sn_m * vn;
-  if (opt.clamp_tension && fn < 0.0) fn = 0.0;
-  r.normal_force = fn;
+  double fn = fn_elastic - normal_factor * sqrt_sn_m * vn;
+  const double fn_compressive = std::max(fn, 0.0);
+  if (opt.normal_damping != NormalDamping::edem) fn = fn_compressive;
+  r.normal_force = fn_compressive;
   r.elastic_normal_force = fn_elastic;
 
   const Vec3 vt = c.v_rel - vn * c.n;
@@ -151,11 +174,12 @@ template <class Rolling>
     h.shear = in_plane;
   }
   h.shear += dt * vt;
-  // Spring and dashpot act in parallel; the slider caps their sum at μs|Fn| (a strict Coulomb
-  // limit). At the cap the spring is reset to the capped force, −Ft/St (PHYSICS.md A4).
+  // Spring and dashpot act in parallel; the slider caps their sum at μs max(Fn, 0) (a strict
+  // Coulomb limit, which a pulling contact cannot mobilise). At the cap the spring is reset to
+  // the capped force, −Ft/St (PHYSICS.md A4).
   // √(St m*) = √(Sn m*)·√(4G*/E*): one square root less per contact.
   Vec3 ft = -st * h.shear - (damping_factor * sqrt_sn_m * p.tangential_damping_scale) * vt;
-  const double ft_max = p.mu_s * std::abs(fn);
+  const double ft_max = p.mu_s * fn_compressive;
   const double ft_len2 = norm2(ft);
   if (ft_len2 > ft_max * ft_max) {
     ft *= ft_max / std::sqrt(ft_len2);
@@ -169,7 +193,7 @@ template <class Rolling>
   const Vec3 n_x_ft = cross(c.n, ft);
   r.torque_i = -c.lever_i * n_x_ft;
   r.torque_j = -c.lever_j * n_x_ft;
-  rolling.apply(c, p, fn_elastic, fn, kn_secant, dt, h, r);
+  rolling.apply(c, p, fn_elastic, fn_compressive, kn_secant, dt, h, r);
   return r;
 }
 

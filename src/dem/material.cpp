@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "dem/material.hpp"
 
+#include "dem/hertz_damping.hpp"
+
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -29,6 +31,7 @@ PairCoefficients make_pair_coefficients(double e_eff, double g_eff, const Intera
   return {e_eff,
           g_eff,
           damping_ratio_from_restitution(in.restitution),
+          no_tension_damping_ratio(in.restitution),
           in.sliding_friction,
           in.rolling_friction,
           std::sqrt(4.0 * g_eff / e_eff),
@@ -40,10 +43,14 @@ MaterialId MaterialTable::add(Material m) {
   materials_.push_back(std::move(m));
   const std::size_t n = materials_.size();
   std::vector<std::optional<Interaction>> grown(n * n);
+  std::vector<PairCoefficients> grown_pairs(n * n);
   for (std::size_t i = 0; i < n_old; ++i)
-    for (std::size_t j = 0; j < n_old; ++j) grown[i * n + j] = interactions_[i * n_old + j];
+    for (std::size_t j = 0; j < n_old; ++j) {
+      grown[i * n + j] = interactions_[i * n_old + j];
+      grown_pairs[i * n + j] = pairs_[i * n_old + j];
+    }
   interactions_ = std::move(grown);
-  rebuild_pairs();
+  pairs_ = std::move(grown_pairs);
   return MaterialId(n - 1);
 }
 
@@ -51,7 +58,12 @@ void MaterialTable::set_interaction(MaterialId a, MaterialId b, const Interactio
   const std::size_t n = materials_.size();
   interactions_[index(a) * n + index(b)] = in;
   interactions_[index(b) * n + index(a)] = in;
-  rebuild_pairs();
+  const Material& ma = materials_[index(a)];
+  const Material& mb = materials_[index(b)];
+  const PairCoefficients pair =
+      make_pair_coefficients(effective_youngs_modulus(ma, mb), effective_shear_modulus(ma, mb), in);
+  pairs_[index(a) * n + index(b)] = pair;
+  pairs_[index(b) * n + index(a)] = pair;
 }
 
 std::optional<MaterialId> MaterialTable::find(const std::string& name) const {
@@ -70,20 +82,6 @@ const Interaction& MaterialTable::interaction(MaterialId a, MaterialId b) const 
     throw std::logic_error("MaterialTable: no interaction for the pair " +
                            materials_[index(a)].name + " / " + materials_[index(b)].name);
   return *in;
-}
-
-void MaterialTable::rebuild_pairs() {
-  const std::size_t n = materials_.size();
-  pairs_.assign(n * n, PairCoefficients{});
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = 0; j < n; ++j) {
-      const auto& in = interactions_[i * n + j];
-      if (!in) continue;  // no contact law for a pair that was not given
-      pairs_[i * n + j] =
-          make_pair_coefficients(effective_youngs_modulus(materials_[i], materials_[j]),
-                                 effective_shear_modulus(materials_[i], materials_[j]), *in);
-    }
-  }
 }
 
 }  // namespace chutewear

@@ -36,14 +36,17 @@ struct PairCoefficients {
   double e_eff = 0.0;  ///< E* [Pa], 1/E* = (1−νi²)/Ei + (1−νj²)/Ej (PHYSICS.md A1)
   double g_eff = 0.0;  ///< G* [Pa], 1/G* = (2−νi)/Gi + (2−νj)/Gj (PHYSICS.md A1)
   double beta = 0.0;   ///< β = ln e / √(ln²e + π²) ≤ 0 (PHYSICS.md A3)
-  double mu_s = 0.0;   ///< sliding friction
-  double mu_r = 0.0;   ///< rolling friction
+  /// ζ ≥ 0 of the no-tension normal dashpot 2ζ √(Sn m*) that gives e (hertz_damping.hpp).
+  double no_tension_damping = 0.0;
+  double mu_s = 0.0;  ///< sliding friction
+  double mu_r = 0.0;  ///< rolling friction
   /// √(St/Sn) = √(4G*/E*): turns the normal damping root √(Sn m*) into the tangential one.
   double tangential_damping_scale = 0.0;
   double archard = 0.0;  ///< Archard W [1/Pa] (PHYSICS.md B1)
 };
 
-/// The coefficients of a pair from its effective moduli and interaction.
+/// The coefficients of a pair from its effective moduli and interaction (solves for ζ: about a
+/// millisecond).
 PairCoefficients make_pair_coefficients(double e_eff, double g_eff, const Interaction& in);
 
 /// E* of a pair (PHYSICS.md A1; EDEM Hertz–Mindlin page).
@@ -58,7 +61,8 @@ class MaterialTable {
  public:
   /// Adds a material and returns its id. Names must be unique (checked by the caller).
   MaterialId add(Material m);
-  /// Sets the interaction of the unordered pair (a, b).
+  /// Sets the interaction of the unordered pair (a, b) and computes its coefficients (only
+  /// this pair's: they depend on nothing else).
   void set_interaction(MaterialId a, MaterialId b, const Interaction& in);
 
   std::size_t size() const { return materials_.size(); }
@@ -72,7 +76,6 @@ class MaterialTable {
   }
 
  private:
-  void rebuild_pairs();
   std::vector<Material> materials_;
   std::vector<std::optional<Interaction>> interactions_;  // n × n, symmetric
   std::vector<PairCoefficients> pairs_;                   // n × n, symmetric

@@ -177,18 +177,36 @@ void read_interactions(const YamlNode& root, Case& c) {
     }
 }
 
+// The names of contact.normal_damping, in NormalDamping order.
+constexpr const char* kNormalDampings[] = {"no_tension", "edem", "edem_clamped"};
+
+// contact.normal_damping, or the older contact.clamp_normal_force (true: edem_clamped, false:
+// edem, the β law these cases were written for); not both.
+NormalDamping read_normal_damping(const YamlNode& contact) {
+  const auto named = contact.find("normal_damping");
+  if (const auto clamp = contact.find("clamp_normal_force")) {
+    if (named) clamp->fail("give normal_damping or the older clamp_normal_force, not both");
+    return clamp->boolean() ? NormalDamping::edem_clamped : NormalDamping::edem;
+  }
+  if (!named) return NormalDamping::no_tension;
+  const std::string name = named->text();
+  for (std::size_t k = 0; k < std::size(kNormalDampings); ++k)
+    if (name == kNormalDampings[k]) return static_cast<NormalDamping>(k);
+  named->fail("must be one of no_tension, edem, edem_clamped, got " + name);
+}
+
 void read_contact(const YamlNode& root, Case& c) {
   std::string model = "constant_torque";
   double epsd_damping = 0.3;
   if (const auto ct = root.find("contact")) {
-    ct->allow_only({"rolling_model", "epsd_damping", "clamp_normal_force"});
+    ct->allow_only({"rolling_model", "epsd_damping", "normal_damping", "clamp_normal_force"});
     if (const auto m = ct->find("rolling_model")) {
       model = m->text();
       m->check(model == "none" || model == "constant_torque" || model == "epsd",
                "must be one of none, constant_torque, epsd");
     }
     if (const auto d = ct->find("epsd_damping")) epsd_damping = d->non_negative();
-    if (const auto f = ct->find("clamp_normal_force")) c.world.contact.clamp_tension = f->boolean();
+    c.world.contact.normal_damping = read_normal_damping(*ct);
   }
   if (model == "none") c.world.rolling = NoRolling{};
   if (model == "constant_torque") c.world.rolling = ConstantTorqueRolling{};
@@ -197,7 +215,8 @@ void read_contact(const YamlNode& root, Case& c) {
                        {"tangential", "mindlin"},
                        {"rolling_model", model},
                        {"epsd_damping", epsd_damping},
-                       {"clamp_normal_force", c.world.contact.clamp_tension}};
+                       {"normal_damping",
+                        kNormalDampings[static_cast<std::size_t>(c.world.contact.normal_damping)]}};
 }
 
 void add_spec(Case& c, const ParticleSpec& s) {

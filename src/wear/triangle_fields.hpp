@@ -17,7 +17,8 @@
 namespace chutewear {
 
 /// Which normal force the wear and energy sums use (PHYSICS.md B1: EDEM's choice is not
-/// documented, so both are offered).
+/// documented, so both are offered): the damped total or its Hertz part, both compressive
+/// (ContactResult::normal_force, never the pull of a tensile contact end).
 enum class WearNormalForce : std::uint8_t { total, elastic };
 
 /// Settings of the per-triangle accumulators.

@@ -18,7 +18,7 @@ struct WallContactRecord {
   Vec3 normal;                 ///< unit, wall → particle centre
   Vec3 wall_velocity;          ///< of the wall's material at the contact point [m/s]
   double lever = 0.0;          ///< particle centre → contact point distance [m]
-  double normal_force = 0.0;   ///< signed, the one WearOptions selects [N]
+  double normal_force = 0.0;   ///< compressive (≥ 0), the one WearOptions selects [N]
   Vec3 tangential_force;       ///< on the particle [N]
   Vec3 force_on_wall;          ///< total, in the mesh's body frame [N]
   double archard = 0.0;        ///< W of the material pair [1/Pa]
@@ -27,8 +27,8 @@ struct WallContactRecord {
 
 /// Increments of the per-triangle sums.
 struct WallWork {
-  double wear_volume = 0.0;        ///< ΔQ = W |Fn| |vt| Δt [m³] (PHYSICS.md B1, EDEM Archard)
-  double normal_energy = 0.0;      ///< |Fn vn| Δt [J] (PHYSICS.md B3)
+  double wear_volume = 0.0;  ///< ΔQ = W Fn |vt| Δt, Fn ≥ 0 [m³] (PHYSICS.md B1, EDEM Archard)
+  double normal_energy = 0.0;      ///< Fn |vn| Δt [J] (PHYSICS.md B3)
   double tangential_energy = 0.0;  ///< |Ft · vt| Δt [J] (PHYSICS.md B3)
 };
 
@@ -38,8 +38,7 @@ inline WallWork wall_work(const WallContactRecord& r, const Vec3& v, const Vec3&
   const Vec3 v_rel = v + cross(omega, -r.lever * r.normal) - r.wall_velocity;
   const double vn = dot(v_rel, r.normal);
   const Vec3 vt = v_rel - vn * r.normal;
-  const double fn = std::abs(r.normal_force);
-  return {r.archard * fn * norm(vt) * dt, std::abs(r.normal_force * vn) * dt,
+  return {r.archard * r.normal_force * norm(vt) * dt, r.normal_force * std::abs(vn) * dt,
           std::abs(dot(r.tangential_force, vt)) * dt};
 }
 

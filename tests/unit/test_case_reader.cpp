@@ -71,6 +71,33 @@ TEST(CaseReader, ValidCaseParses) {
   EXPECT_DOUBLE_EQ(fixed.max_skin, 0.0005);
 }
 
+// contact.normal_damping picks the normal dashpot (default no_tension); the older
+// clamp_normal_force still reads, as the EDEM law it meant (docs/case-format.md).
+TEST(CaseReader, NormalDampingAndTheOlderClampKey) {
+  const auto damping = [](const std::string& contact) {
+    return read_case_text(std::string(kValid) + "contact:\n  " + contact + "\n", "case.yaml")
+        .world.contact.normal_damping;
+  };
+  EXPECT_EQ(read_case_text(kValid, "case.yaml").world.contact.normal_damping,
+            NormalDamping::no_tension);
+  EXPECT_EQ(damping("normal_damping: no_tension"), NormalDamping::no_tension);
+  EXPECT_EQ(damping("normal_damping: edem"), NormalDamping::edem);
+  EXPECT_EQ(damping("normal_damping: edem_clamped"), NormalDamping::edem_clamped);
+  EXPECT_EQ(damping("clamp_normal_force: false"), NormalDamping::edem);
+  EXPECT_EQ(damping("clamp_normal_force: true"), NormalDamping::edem_clamped);
+  const std::string both = error_of(
+      std::string(kValid) + "contact:\n  normal_damping: edem\n  clamp_normal_force: true\n");
+  EXPECT_NE(both.find("case.yaml:26: contact.clamp_normal_force: give normal_damping or the "
+                      "older clamp_normal_force, not both"),
+            std::string::npos)
+      << both;
+  const std::string unknown = error_of(std::string(kValid) + "contact:\n  normal_damping: tsuji\n");
+  EXPECT_NE(unknown.find("case.yaml:25: contact.normal_damping: must be one of no_tension, edem, "
+                         "edem_clamped, got tsuji"),
+            std::string::npos)
+      << unknown;
+}
+
 TEST(CaseReader, ErrorsNameFileLineKeyAndValue) {
   struct Bad {
     std::string from, to, expected;

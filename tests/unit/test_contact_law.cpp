@@ -36,18 +36,41 @@ TEST(ContactLaw, HertzElasticForceAtRest) {
   EXPECT_FALSE(r.sliding);
 }
 
-TEST(ContactLaw, NormalDampingOpposesApproachAndAllowsTension) {
+// The default dashpot is 2ζ √(Sn m*) vn with the pair's ζ, Sn = 2E*√(R*δ) (hertz_damping.hpp).
+TEST(ContactLaw, NoTensionDampingUsesThePairsZeta) {
   const PairCoefficients p = pair(1e7, 4e6, 0.3, 0.5, 0.0);
   ContactHistory h;
+  ContactFrame c = frame(1e-5);
+  c.v_rel = {0, 0, -1.0};  // approaching: the dashpot adds repulsion
+  const double elastic = 4.0 / 3.0 * 1e7 * std::sqrt(0.002) * std::pow(1e-5, 1.5);
+  const double sn = 2.0 * 1e7 * std::sqrt(0.002 * 1e-5);
+  const double expected = elastic + 2.0 * p.no_tension_damping * std::sqrt(sn * c.m_eff);
+  const ContactResult r = evaluate_contact(c, p, {}, NoRolling{}, 1e-6, h);
+  EXPECT_NEAR(r.normal_force, expected, 1e-12 * expected);
+  EXPECT_NEAR(r.force.z, expected, 1e-12 * expected);
+  EXPECT_NEAR(r.elastic_normal_force, elastic, 1e-12 * elastic);
+}
+
+// Separating fast at a tiny overlap, the damped force would pull. The default and edem_clamped
+// clamp it at 0; edem lets it pull, but friction and the reported (compressive) normal force,
+// which the wall's wear and energies use, stay 0 (issue 20).
+TEST(ContactLaw, OnlyTheEdemDampingPullsAndNoneRubsWhilePulling) {
+  const PairCoefficients p = pair(1e7, 4e6, 0.3, 0.5, 0.0);
   ContactFrame c = frame(1e-7);
-  c.v_rel = {0, 0, -1.0};  // approaching: damping adds repulsion
-  const double elastic = 4.0 / 3.0 * 1e7 * std::sqrt(0.002) * std::pow(1e-7, 1.5);
-  EXPECT_GT(evaluate_contact(c, p, {}, NoRolling{}, 1e-6, h).normal_force, elastic);
-  c.v_rel = {0, 0, 1.0};  // separating at tiny overlap: the damped force turns tensile
-  h = {};
-  EXPECT_LT(evaluate_contact(c, p, {}, NoRolling{}, 1e-6, h).normal_force, 0.0);
-  h = {};
-  EXPECT_EQ(evaluate_contact(c, p, ContactOptions{true}, NoRolling{}, 1e-6, h).normal_force, 0.0);
+  c.v_rel = {0.3, 0, 1.0};  // separating, and sliding along x
+  for (NormalDamping d :
+       {NormalDamping::no_tension, NormalDamping::edem, NormalDamping::edem_clamped}) {
+    ContactHistory h;
+    const ContactResult r = evaluate_contact(c, p, ContactOptions{d}, NoRolling{}, 1e-6, h);
+    EXPECT_EQ(r.normal_force, 0.0);
+    EXPECT_EQ(norm(r.tangential_force), 0.0);
+    EXPECT_EQ(r.force.x, 0.0);
+    if (d == NormalDamping::edem) {
+      EXPECT_LT(r.force.z, 0.0);
+    } else {
+      EXPECT_EQ(r.force.z, 0.0);
+    }
+  }
 }
 
 TEST(ContactLaw, TangentialSpringThenCoulombCap) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "dem/hertz_damping.hpp"
 #include "dem/material.hpp"
 
 namespace chutewear {
@@ -42,6 +43,8 @@ TEST(Materials, TableKeepsPairsSymmetricAndGrows) {
   EXPECT_FALSE(t.has_interaction(rubber, steel));
   EXPECT_EQ(t.pair(steel, glass).mu_s, 0.4);
   EXPECT_EQ(t.pair(glass, steel).mu_r, 0.02);
+  // Each pair solves for its no-tension ζ once, when it is set (hertz_damping.hpp).
+  EXPECT_EQ(t.pair(steel, glass).no_tension_damping, no_tension_damping_ratio(0.6));
   EXPECT_EQ(t.find("steel"), steel);
   EXPECT_FALSE(t.find("wood").has_value());
 }

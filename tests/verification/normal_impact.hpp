@@ -15,6 +15,7 @@ struct ImpactRecord {
   bool completed = false;     ///< the contact began and ended within the step budget
   double overlap_max = 0.0;   ///< m
   double force_max = 0.0;     ///< largest normal force on particle 0 [N]
+  double force_min = 0.0;     ///< smallest one while overlapping (< 0: the contact pulled) [N]
   double duration = 0.0;      ///< time between the overlap's two zero crossings [s]
   double speed_before = 0.0;  ///< approach speed along the normal [m/s]
   double speed_after = 0.0;   ///< separation speed along the normal [m/s]
@@ -75,6 +76,7 @@ inline ImpactRecord run_impact(Partner partner, World& w, double dt, int max_ste
     if (now > 0.0) {
       r.overlap_max = std::max(r.overlap_max, now);
       r.force_max = std::max(r.force_max, normal_force());
+      r.force_min = std::min(r.force_min, normal_force());
     }
     if (crossed && now <= 0.0 && t_in >= 0.0) {
       r.completed = true;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -161,14 +162,19 @@ TEST(Friction, InclineSlidesWhenFrictionIsTooLow) {
   EXPECT_GT(r.slip_ratio, 0.5);
 }
 
+// The restitutions of the impact tests below: elastic, and the paper's own (coal 0.2, soybean
+// and corn 0.1) with 0.5 between. Below e = 1 the damped normal force must never pull, else the
+// Coulomb cap μ|Fn| acts through the tensile end and Jt exceeds μ Jn (7 % at e = 0.5, 28 % at
+// e = 0.1 with the EDEM dashpot, issue 20).
+constexpr std::array kImpactRestitutions{1.0, 0.5, 0.2, 0.1};
+
 // Gross sliding between two spheres (the pair path of the kernel: levers, torques on both).
 // Two equal spheres meet head on along x while sphere 0 spins about z at ω0, so its surface
 // slides along y at R ω0 over sphere 1 (spin instead of an oblique approach keeps the line of
 // centres along x). If R ω0 > 3.5 μ (1 + e) vn the contact slides throughout, so the
 // tangential impulse is Jt = μ Jn, the centres gain ∓Jt/m along y, and both spins change by
 // −R Jt / I (the same sense, like meshing gears): the impulse form of the Coulomb law
-// (PHYSICS.md A4; the gross-sliding regime of Chung & Ooi 2011). e = 1 keeps Fn ≥ 0, so μ|Fn|
-// integrates to μ Jn exactly.
+// (PHYSICS.md A4; the gross-sliding regime of Chung & Ooi 2011).
 TEST(Friction, SpinningSphereImpactSlidesWithImpulseRatioMu) {
   const ScopedThreads one_thread(1);
   constexpr double mu = 0.1, vn = 1.0, radius = 0.005, omega0 = 400.0;  // R ω0 = 2 vn
@@ -177,28 +183,64 @@ TEST(Friction, SpinningSphereImpactSlidesWithImpulseRatioMu) {
   const double inertia = 0.4 * mass * radius * radius;
   const double dt =
       hertz_impact(0.5 * mass, 0.5 * radius, e_star(steel, steel), vn).duration / 1000.0;
-  World w = impact_world(Partner::sphere, steel, radius, steel, radius, Interaction{1.0, mu, 0.0},
-                         vn, 3.0 * vn * dt);
-  w.particles.omega[0] = {0, 0, omega0};
-  const ImpactRecord r = run_impact(Partner::sphere, w, dt, 2000);
-  ASSERT_TRUE(r.completed);
-  const Particles& p = w.particles;
-  const double j_n = mass * (0.5 * vn - p.v[0].x);  // normal impulse on sphere 0 (along −x)
-  const double j_t = -mass * p.v[0].y;              // tangential impulse on 0 (along −y)
-  const double spin_change = -radius * j_t / inertia;
-  record("impulse_ratio_error", rel_error(j_t / j_n, mu));
-  record("spin_error", rel_error(p.omega[0].z - omega0, spin_change));
-  // Jt/Jn is exact while sliding; the friction-driven drift of the centres along y tilts the
-  // normal by ≤ 3e-4 rad, which mixes ≤ 0.2 % of Jn·θ into Jt: 0.5 % as for the other sliding
-  // checks. The spins use the lever R − δ/2 (δmax/R ≈ 2e-3), ≈ 1e-3 short of R: also 0.5 %.
-  EXPECT_LT(rel_error(j_t / j_n, mu), 5e-3) << j_t / j_n;
-  EXPECT_LT(rel_error(p.v[1].y, j_t / mass), 5e-3) << "momentum along y";
-  EXPECT_LT(rel_error(p.omega[0].z - omega0, spin_change), 5e-3) << p.omega[0].z;
-  EXPECT_LT(rel_error(p.omega[1].z, spin_change), 5e-3) << p.omega[1].z;
-  // Still sliding at the end: sphere 0's surface keeps moving along +y relative to sphere 1.
-  EXPECT_GT(radius * (p.omega[0].z + p.omega[1].z) - (p.v[1].y - p.v[0].y), 0.0);
-  // Normal part unaffected by friction: elastic rebound.
-  EXPECT_LT(rel_error(r.speed_after, vn), 1e-3);
+  double worst = 0.0;
+  for (double e : kImpactRestitutions) {
+    SCOPED_TRACE(testing::Message() << "e = " << e);
+    World w = impact_world(Partner::sphere, steel, radius, steel, radius, Interaction{e, mu, 0.0},
+                           vn, 3.0 * vn * dt);
+    w.particles.omega[0] = {0, 0, omega0};
+    const ImpactRecord r = run_impact(Partner::sphere, w, dt, 3000);
+    ASSERT_TRUE(r.completed);
+    const Particles& p = w.particles;
+    const double j_n = mass * (0.5 * vn - p.v[0].x);  // normal impulse on sphere 0 (along −x)
+    const double j_t = -mass * p.v[0].y;              // tangential impulse on 0 (along −y)
+    const double spin_change = -radius * j_t / inertia;
+    worst = std::max(worst, rel_error(j_t / j_n, mu));
+    // Jt/Jn is exact while sliding; the friction-driven drift of the centres along y tilts the
+    // normal by ≤ 3e-4 rad, which mixes ≤ 0.2 % of Jn·θ into Jt: 0.5 % as for the other sliding
+    // checks. The spins use the lever R − δ/2 (δmax/R ≈ 2e-3), ≈ 1e-3 short of R: also 0.5 %.
+    EXPECT_LT(rel_error(j_t / j_n, mu), 5e-3) << j_t / j_n;
+    EXPECT_LT(rel_error(p.v[1].y, j_t / mass), 5e-3) << "momentum along y";
+    EXPECT_LT(rel_error(p.omega[0].z - omega0, spin_change), 5e-3) << p.omega[0].z;
+    EXPECT_LT(rel_error(p.omega[1].z, spin_change), 5e-3) << p.omega[1].z;
+    // Still sliding at the end: sphere 0's surface keeps moving along +y relative to sphere 1.
+    EXPECT_GT(radius * (p.omega[0].z + p.omega[1].z) - (p.v[1].y - p.v[0].y), 0.0);
+    // Normal part unaffected by friction: e vn, to the restitution tests' 1 %.
+    EXPECT_LT(rel_error(r.speed_after, e * vn), 1e-2) << r.speed_after;
+  }
+  record("worst_impulse_ratio_error", worst);
+}
+
+// A sphere hits the floor head on while spinning backwards (its surface slides at R ω0 > 3.5
+// μ (1 + e) vn, so it slides throughout): Jt = μ Jn exactly, as above, now on the wall path.
+// The normal stays +z, so nothing but the cap's force enters the ratio. 0.5 % (the issue's).
+TEST(Friction, BackspinImpactOnFloorSlidesWithImpulseRatioMu) {
+  const ScopedThreads one_thread(1);
+  constexpr double mu = 0.3, vn = 1.0, radius = 0.005, omega0 = 600.0;  // R ω0 = 3 vn
+  const Material steel{"steel", 7800.0, 2.1e11, 0.3};
+  const double mass = sphere_mass(steel.density, radius);
+  const double dt = hertz_impact(mass, radius, e_star(steel, steel), vn).duration / 1000.0;
+  double worst = 0.0;
+  for (double e : kImpactRestitutions) {
+    SCOPED_TRACE(testing::Message() << "e = " << e);
+    World w = impact_world(Partner::plane, steel, radius, steel, 0.0, Interaction{e, mu, 0.0}, vn,
+                           3.0 * vn * dt);
+    w.particles.omega[0] = {0, omega0, 0};  // the contact point (−R z) moves along −x
+    const ImpactRecord r = run_impact(Partner::plane, w, dt, 3000);
+    ASSERT_TRUE(r.completed);
+    const Particles& p = w.particles;
+    const double j_n = mass * (p.v[0].z + vn);
+    const double j_t = mass * p.v[0].x;  // friction pushes the sphere along +x
+    record(e == 1.0   ? "impulse_ratio_e1"
+           : e == 0.5 ? "impulse_ratio_e05"
+           : e == 0.2 ? "impulse_ratio_e02"
+                      : "impulse_ratio_e01",
+           j_t / (mu * j_n));
+    worst = std::max(worst, rel_error(j_t / j_n, mu));
+    EXPECT_LT(rel_error(j_t / j_n, mu), 5e-3) << "Jt / (μ Jn) = " << j_t / (mu * j_n);
+    EXPECT_GT(radius * p.omega[0].y - p.v[0].x, 0.0) << "no longer sliding";
+  }
+  record("worst_impulse_ratio_error", worst);
 }
 
 // Test 8: Mindlin spring below the Coulomb limit. The sphere's rotation is locked (zero inverse

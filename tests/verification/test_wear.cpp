@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "mesh_support.hpp"
+#include "normal_impact.hpp"
 #include "verification_support.hpp"
 
 namespace chutewear::verification {
@@ -83,11 +84,10 @@ TEST(Wear, TotalVolumeDoesNotDependOnTheMesh) {
 
 // One impact at v0 without gravity: the normal force removes ½ m v0² on loading and returns
 // ½ m v_out² on unloading, so Σ|Fn vn|Δt = ½ m (v0² + v_out²) exactly when the force never turns
-// tensile (clamped), and ½ m v0² (1 + e²) with v_out = e v0 (PHYSICS.md C6). With tension
-// allowed (the default, which reproduces e exactly) the short tensile end of the contact counts
-// with its absolute value too: +8 % at e = 0.5, under 1 % at e = 0.9 (measured), so the closed
-// form is checked at e = 0.9 and the identity at both.
-double impact_energy(double restitution, bool clamp, double& v_out) {
+// tensile, and ½ m v0² (1 + e²) with v_out = e v0 (PHYSICS.md C6). The default damping keeps
+// Fn ≥ 0 and gives v_out = e v0, so the closed form holds at every e; with the EDEM dashpot the
+// tensile end of the contact counted with its absolute value (+8 % at e = 0.5, issue 20).
+double impact_energy(double restitution, const ContactOptions& options, double& v_out) {
   const ScopedThreads one(1);
   const double v0 = 1.0;
   SphereOnFloor s =
@@ -95,7 +95,7 @@ double impact_energy(double restitution, bool clamp, double& v_out) {
   const MaterialId floor = s.world.walls[0].material;
   s.world.walls.clear();
   s.world.meshes.push_back(floor_mesh(0.1, 0.01, floor));
-  s.world.contact.clamp_tension = clamp;
+  s.world.contact = options;
   s.world.particles.x[0].z = s.radius + 1e-4;
   Solver solver(s.world, SolverSettings{1e-6, 0.001});
   while (s.world.particles.x[0].z < s.radius + 2e-4 || s.world.particles.v[0].z < 0.0)
@@ -108,20 +108,63 @@ double impact_energy(double restitution, bool clamp, double& v_out) {
   return sum(solver.mesh_fields(0).normal_energy) / s.mass;  // per unit mass
 }
 
+// 1 % on the closed form: v_out is within 2e-3 of e v0 (test Restitution.*), which moves
+// ½ (1 + e²) by ≤ 2e-3; the identity itself holds to 1e-5 (clamped case of the older test).
 TEST(Wear, NormalEnergyOfOneImpact) {
-  for (double e : {0.5, 0.9}) {
+  for (double e : {0.2, 0.5, 0.9}) {
+    SCOPED_TRACE(testing::Message() << "e = " << e);
     double v_out = 0.0;
-    // Clamped: the energy identity holds for whatever the rebound speed is.
-    const double clamped = impact_energy(e, true, v_out);
-    record(e < 0.9 ? "clamped_identity_error_e05" : "clamped_identity_error_e09",
-           rel_error(clamped, 0.5 * (1.0 + v_out * v_out)));
-    EXPECT_NEAR(clamped / (0.5 * (1.0 + v_out * v_out)), 1.0, 1e-3);
-    // Unclamped: v_out = e v0 (PHYSICS.md A3).
-    const double free = impact_energy(e, false, v_out);
+    const double energy = impact_energy(e, ContactOptions{}, v_out);
     EXPECT_NEAR(v_out, e, 2e-3);
-    if (e < 0.9) continue;
-    record("impact_energy_error", rel_error(free, 0.5 * (1.0 + e * e)));
-    EXPECT_NEAR(free / (0.5 * (1.0 + e * e)), 1.0, 0.01);
+    record(e == 0.2   ? "impact_energy_error_e02"
+           : e == 0.5 ? "impact_energy_error_e05"
+                      : "impact_energy_error_e09",
+           rel_error(energy, 0.5 * (1.0 + e * e)));
+    EXPECT_NEAR(energy / (0.5 * (1.0 + e * e)), 1.0, 0.01);
+    EXPECT_NEAR(energy / (0.5 * (1.0 + v_out * v_out)), 1.0, 1e-3);
+  }
+  // The EDEM law clamped at Fn ≥ 0 leaves faster than e v0, but the identity still holds.
+  double v_out = 0.0;
+  const double clamped = impact_energy(0.5, ContactOptions{NormalDamping::edem_clamped}, v_out);
+  EXPECT_GT(v_out, 0.54);
+  record("clamped_identity_error_e05", rel_error(clamped, 0.5 * (1.0 + v_out * v_out)));
+  EXPECT_NEAR(clamped / (0.5 * (1.0 + v_out * v_out)), 1.0, 1e-3);
+}
+
+// An oblique impact in gross sliding on a mesh (steel on steel, vn = 1, vt = 3 m/s, μ = 0.3, no
+// spin): the slip speed of the contact point falls with the normal impulse J as
+// s = s0 − 3.5 μ J / m (rigid-body theory, test ObliqueImpact.*), so the Archard volume is
+// Q = W ∫ Fn s dt = W ∫ s dJ = W (s0 Jn − 1.75 μ Jn² / m) with Jn = m (1 + e) vn, and the
+// tangential energy ∫ Ft s dt = μ Q / W (PHYSICS.md B1, B3). Only the compressive force may
+// count: friction through a tensile end would add ~20 % at e = 0.2.
+TEST(Wear, ObliqueImpactWearsWithTheCompressiveForceOnly) {
+  const ScopedThreads one(1);
+  const Material steel{"steel", 7800.0, 2.1e11, 0.3};
+  constexpr double radius = 0.005, vn = 1.0, vt = 3.0, mu = 0.3;
+  const double mass = sphere_mass(steel.density, radius);
+  const double dt = hertz_impact(mass, radius, e_star(steel, steel), vn).duration / 1000.0;
+  for (double e : {0.2, 0.5}) {
+    SCOPED_TRACE(testing::Message() << "e = " << e);
+    World w = impact_world(Partner::plane, steel, radius, steel, 0.0,
+                           Interaction{e, mu, 0.0, kArchard}, vn, 3.0 * vn * dt);
+    const MaterialId floor = w.walls[0].material;
+    w.walls.clear();
+    w.meshes.push_back(floor_mesh(0.1, 0.01, floor));
+    w.particles.v[0].x = vt;
+    w.particles.x[0].x = -0.02;  // the slide (≈ 0.3 mm) stays on the plate
+    Solver solver(w, SolverSettings{dt, 0.001});
+    const Particles& p = w.particles;
+    while (p.x[0].z < radius + 3.0 * vn * dt || p.v[0].z < 0.0) solver.step();
+    const double j_n = mass * (1.0 + e) * vn;
+    const double q = kArchard * (vt * j_n - 1.75 * mu * j_n * j_n / mass);
+    const TriangleFields& f = solver.mesh_fields(0);
+    record(e == 0.2 ? "wear_error_e02" : "wear_error_e05", rel_error(sum(f.wear_volume), q));
+    record(e == 0.2 ? "tangential_energy_error_e02" : "tangential_energy_error_e05",
+           rel_error(sum(f.tangential_energy), mu * q / kArchard));
+    // 1 %: the slip speed uses the lever R − δ/2 (≤ 0.3 % here, ObliqueImpact.*), the rebound
+    // and the endpoint sums each ≤ 0.2 %.
+    EXPECT_NEAR(sum(f.wear_volume) / q, 1.0, 0.01);
+    EXPECT_NEAR(sum(f.tangential_energy) / (mu * q / kArchard), 1.0, 0.01);
   }
 }
 
