@@ -78,12 +78,6 @@ double time_step(const Bulk& b, double radius) {
   return kRayleighFraction * rayleigh_time(radius, m);
 }
 
-std::string vec(double x, double y, double z) {
-  std::ostringstream s;
-  s << '[' << yaml_number(x) << ", " << yaml_number(y) << ", " << yaml_number(z) << ']';
-  return s.str();
-}
-
 // Where the stream goes and when it arrives.
 struct Layout {
   double belt_length = 0.0;  ///< m
@@ -92,6 +86,227 @@ struct Layout {
   double impact_x = 0.0, impact_speed = 0.0, arrival = 0.0, steady_from = 0.0;
   double residence = 0.0;  ///< s a lump spends in the domain
 };
+
+// What the expanded case's sections need beyond the parameters and the layout.
+struct Expansion {
+  bool bed = true;            ///< belt-bed inlet (else the feed hopper)
+  bool clump = true;          ///< lumps are clumps (else spheres of lump_radius)
+  double s = 1.0;             ///< coarse-graining factor
+  double v = 0.0;             ///< belt speed [m/s]
+  double usable = 0.0;        ///< belt's usable width [m]
+  double inlet_length = 0.0;  ///< m, of the belt-bed inlet's box
+  double belt_clearance = 0.0, centre_roll = 0.0, skirt = 0.0;  ///< m
+  double throughput = 0.0, capacity = 0.0;                      ///< kg/s
+  double chute_low = 0.0, chute_x0 = 0.0, chute_z0 = 0.0;       ///< m
+  double lump_radius = 0.0;                                     ///< m, bounding
+  double density = 0.0;                                         ///< kg/m³, of the lumps
+};
+
+YAML::Node one_material(const std::string& key, const std::string& value) {
+  YAML::Node m = yaml_flow_map();
+  m[key] = value;
+  return m;
+}
+
+// The materials, and a custom material's interactions with itself, the steel and the belt.
+void add_materials(const TransferChuteParams& p, YAML::Node& doc) {
+  if (!p.custom) {
+    doc["materials"].push_back(one_material("preset", p.material));
+  } else {
+    const CustomMaterial& c = p.custom_material;
+    YAML::Node m = one_material("name", c.name);
+    m["density"] = yaml_number(c.density);
+    m["shear_modulus"] = yaml_number(c.shear_modulus);
+    m["poisson_ratio"] = yaml_number(c.poisson_ratio);
+    doc["materials"].push_back(m);
+  }
+  doc["materials"].push_back(one_material("preset", "steel"));
+  doc["materials"].push_back(one_material("preset", "belt"));
+  if (!p.custom) return;
+  // A custom material has no preset pairs: its interactions with itself, the steel and the
+  // belt (the wall values for both geometries, as the presets do, docs/materials.md).
+  const CustomMaterial& c = p.custom_material;
+  for (const std::string& other : {p.material, std::string("steel"), std::string("belt")}) {
+    const bool wall = other != p.material;
+    YAML::Node x = yaml_flow_map();
+    x["materials"].push_back(p.material);
+    x["materials"].push_back(other);
+    x["materials"].SetStyle(YAML::EmitterStyle::Flow);
+    x["restitution"] = yaml_number(c.restitution);
+    x["sliding_friction"] = yaml_number(wall ? c.wall_sliding_friction : c.sliding_friction);
+    x["rolling_friction"] = yaml_number(wall ? c.wall_rolling_friction : c.rolling_friction);
+    if (wall) x["archard_coefficient"] = yaml_number(c.archard_coefficient);
+    doc["interactions"].push_back(x);
+  }
+}
+
+YAML::Node box(std::initializer_list<double> min, std::initializer_list<double> max) {
+  YAML::Node r = yaml_flow_map();
+  r["box"] = yaml_flow_map();
+  r["box"]["min"] = yaml_numbers(min);
+  r["box"]["max"] = yaml_numbers(max);
+  return r;
+}
+
+// The factory that feeds the stream: the belt-bed inlet or the feed hopper.
+YAML::Node feed_factory(const TransferChuteParams& p, const Layout& g, const Expansion& x) {
+  YAML::Node f;
+  f["name"] = "feed";
+  if (x.bed) {
+    // The loaded belt's bed: a box over the usable width whose floor clears the wings; the
+    // lumps start at belt speed and 1.5 m/s downwards and land in the trough, as from a loading
+    // chute. Fresh volume leaves the box through its front (belt speed) and its floor (the
+    // fall), b (H v + L w); the box is tall enough that the throughput needs no more than 7 %
+    // of that volume as solid (random insertion of lumps jams at a few tens of per cent).
+    const double w = kInletFallSpeed, solid = 0.07, floor = x.belt_clearance + 0.005;
+    const double height =
+        std::max(4.0 * x.lump_radius,
+                 (x.throughput / (x.density * solid * x.usable) - x.inlet_length * w) / x.v);
+    const double x0 = -g.belt_length + 0.02;
+    f["region"] =
+        box({x0, -0.5 * x.usable, floor}, {x0 + x.inlet_length, 0.5 * x.usable, floor + height});
+    f["insert_every"] = yaml_number(0.01);
+    f["velocity"] = yaml_numbers({x.v, 0, -w});
+  } else {
+    const double hopper_x = -g.belt_length + 0.2, gap = 0.06, hopper_h = 0.25;
+    f["region"] = box({hopper_x - 0.1, -0.1, gap + hopper_h - 0.08},
+                      {hopper_x + 0.1, 0.1, gap + hopper_h - 0.02});
+    f["velocity"] = yaml_numbers({0, 0, -1});
+  }
+  f["material"] = p.material;
+  if (x.clump)
+    f["clump"] = "lump";
+  else
+    f["radius"] = yaml_number(x.lump_radius);
+  f["mass_rate"] = yaml_number(x.throughput);
+  f["seed"] = p.seed;
+  return f;
+}
+
+// A wall placed by a translation and an optional rotation about `axis` (docs/case-format.md).
+YAML::Node placement(std::initializer_list<double> translate, std::initializer_list<double> axis,
+                     double angle_deg) {
+  YAML::Node pl = yaml_flow_map();
+  pl["translate"] = yaml_numbers(translate);
+  if (axis.size() != 0) {
+    pl["axis"] = yaml_numbers(axis);
+    pl["angle_deg"] = yaml_number(angle_deg);
+  }
+  return pl;
+}
+
+YAML::Node plate(const char* name, const char* material, double length, double width,
+                 double triangle_size) {
+  YAML::Node w = yaml_flow_map();
+  w["kind"] = "plate";
+  w["name"] = name;
+  w["material"] = material;
+  w["length"] = yaml_number(length);
+  w["width"] = yaml_number(width);
+  w["triangle_size"] = yaml_number(triangle_size);
+  return w;
+}
+
+// The belt (flat with skirt boards, or a three-roll trough), the head pulley, the feed hopper
+// and the chute plate.
+YAML::Node walls(const TransferChuteParams& p, const Layout& g, const Expansion& x) {
+  const double r_pulley = 0.5 * p.pulley_diameter, b = p.belt_width, L = g.belt_length;
+  YAML::Node list;
+  const auto belt = [&](const char* name, double width) {
+    YAML::Node w = plate(name, "belt", L, width, 0.05);
+    w["surface_velocity"] = yaml_numbers({x.v, 0, 0});
+    return w;
+  };
+  if (p.belt_shape == "flat") {
+    YAML::Node w = belt("belt", b);
+    w["placement"] = placement({-L, -0.5 * b, 0}, {}, 0.0);
+    list.push_back(w);
+    // Skirt boards along both edges keep the flat bed on the belt.
+    YAML::Node left = plate("skirt_left", "steel", L, x.skirt, 0.05);
+    left["placement"] = placement({-L, -0.5 * b, x.skirt}, {1, 0, 0}, -90.0);
+    list.push_back(left);
+    YAML::Node right = plate("skirt_right", "steel", L, x.skirt, 0.05);
+    right["placement"] = placement({-L, 0.5 * b, 0}, {1, 0, 0}, 90.0);
+    list.push_back(right);
+  } else {
+    // Three-roll trough: the centre roll's length l3 flat and two wings at the trough angle
+    // (the arc-shaped bed of the paper's Figure 5; roll lengths as in io/belt_capacity.hpp).
+    const double l3 = x.centre_roll, wing = 0.5 * (b - l3), lam = p.trough_angle * kDeg;
+    YAML::Node centre = belt("belt", l3);
+    centre["placement"] = placement({-L, -0.5 * l3, 0}, {}, 0.0);
+    list.push_back(centre);
+    YAML::Node right = belt("belt_wing_right", wing);
+    right["placement"] = placement({-L, 0.5 * l3, 0}, {1, 0, 0}, p.trough_angle);
+    list.push_back(right);
+    YAML::Node left = belt("belt_wing_left", wing);
+    left["placement"] = placement({-L, -0.5 * l3 - wing * std::cos(lam), wing * std::sin(lam)},
+                                  {1, 0, 0}, -p.trough_angle);
+    list.push_back(left);
+  }
+  YAML::Node pulley = yaml_flow_map();
+  pulley["kind"] = "cylinder";
+  pulley["name"] = "head_pulley";
+  pulley["material"] = "belt";
+  pulley["radius"] = yaml_number(r_pulley);
+  pulley["height"] = yaml_number(b);
+  pulley["segments"] = 32;
+  pulley["normals"] = "outside";
+  pulley["placement"] = placement({0, -0.5 * b, -r_pulley}, {1, 0, 0}, -90.0);
+  pulley["surface_rotation"] = yaml_flow_map();
+  pulley["surface_rotation"]["axis_point"] = yaml_numbers({0, 0, -r_pulley});
+  pulley["surface_rotation"]["axis"] = yaml_numbers({0, 1, 0});
+  pulley["surface_rotation"]["angular_speed"] = yaml_number(x.v / r_pulley);
+  list.push_back(pulley);
+  if (!x.bed) {
+    // Feed hopper over the belt's tail, its outlet 6 cm above the belt.
+    YAML::Node h = yaml_flow_map();
+    h["kind"] = "hopper";
+    h["name"] = "hopper";
+    h["material"] = "steel";
+    h["top_length"] = yaml_number(0.35);
+    h["top_width"] = yaml_number(std::min(0.35, 0.9 * b));
+    h["outlet_length"] = yaml_number(0.2);
+    h["outlet_width"] = yaml_number(std::min(0.25, 0.65 * b));
+    h["height"] = yaml_number(0.25);
+    h["triangle_size"] = yaml_number(0.05);
+    h["placement"] = placement({-L + 0.2, 0, 0.06}, {}, 0.0);
+    list.push_back(h);
+  }
+  YAML::Node chute = plate("chute", "steel", p.chute_length, p.chute_width, p.triangle_size);
+  chute["placement"] =
+      placement({x.chute_x0, -0.5 * p.chute_width, x.chute_z0}, {0, 1, 0}, p.chute_angle);
+  list.push_back(chute);
+  return list;
+}
+
+YAML::Node layer(double thickness, double youngs_modulus) {
+  YAML::Node l = yaml_flow_map();
+  l["thickness"] = yaml_number(thickness);
+  l["youngs_modulus"] = yaml_number(youngs_modulus);
+  return l;
+}
+
+// The chute's FEM plate, its wear fit, the duty and the coupling (docs/case-format.md, chute).
+YAML::Node chute_section(const TransferChuteParams& p, const Layout& g, const Expansion& x) {
+  YAML::Node c;
+  c["mesh"] = "chute";
+  c["plate"] = layer(p.plate_thickness, p.youngs_modulus);
+  c["liner"] = layer(p.liner_thickness, p.youngs_modulus);
+  c["supports"] = p.supports;
+  c["steady_from"] = yaml_number(g.steady_from);
+  c["steady_error"] = yaml_number(p.steady_error);
+  c["duty"] = yaml_flow_map();
+  c["duty"]["hours_per_year"] = yaml_number(p.hours_per_year);
+  c["duty"]["throughput"] = yaml_number(x.throughput);
+  c["duty"]["belt_capacity"] = yaml_number(x.capacity);
+  c["duty"]["coarse_graining"] = yaml_number(x.s);
+  c["coupling"] = yaml_flow_map();
+  c["coupling"]["mode"] = p.coupling_mode;
+  c["coupling"]["interval"] = yaml_number(p.coupling_interval);
+  c["coupling"]["tolerance"] = yaml_number(p.tolerance);
+  c["coupling"]["max_iterations"] = p.max_iterations;
+  return c;
+}
 
 }  // namespace
 
@@ -208,171 +423,80 @@ std::string expand_scenario(const YamlNode& root) {
   }
   const double estimate = cost(s);
 
-  const double r_pulley = 0.5 * p.pulley_diameter, b = p.belt_width;
   const double ca = std::cos(alpha * kDeg), sa = std::sin(alpha * kDeg);
   // The chute plate is centred on the landing point, sloping down along +x.
   const double chute_x0 = g.impact_x - 0.5 * p.chute_length * ca;
   const double chute_z0 = -h + 0.5 * p.chute_length * sa;
   const double chute_low = -h - 0.5 * p.chute_length * sa;
 
-  std::ostringstream y;
-  y << std::setprecision(4);
-  y << "# Generated by chutewear from the transfer_chute scenario " << root.file() << "\n"
-    << "# (docs/transfer-chute.md). World frame: x along the belt travel, y across, z up; the\n"
-    << "# belt surface leaves the head pulley at the origin. The stream lands "
-    << yaml_number(g.impact_x) << " m ahead\n# and " << yaml_number(h) << " m below it at "
-    << yaml_number(g.impact_speed) << " m/s (released at " << yaml_number(g.release)
-    << " m/s of the belt's " << yaml_number(v) << " m/s); the chute is centred there.\n"
-    << "# Belt: ISO 5048 cross-section " << loading.area() << " m² (usable width " << usable
-    << " m, centre roll " << loading.centre_roll << " m, surcharge " << p.surcharge_angle
-    << "°), capacity " << capacity * 3.6 << " t/h = " << capacity << " kg/s at bulk density "
-    << bulk_density << " kg/m³;\n# fed " << throughput * 3.6 << " t/h ("
-    << 100.0 * throughput / capacity << " % of capacity) through the "
-    << (bed ? "belt-bed inlet" : "feed hopper") << ".\n"
-    << "# Coarse graining: lumps scaled by s = " << s << " (" << 2000.0 * lump.bounding_radius
-    << " mm across, " << lump.spheres << " sub-spheres; estimated " << std::llround(estimate)
-    << " s of wall time on 2 cores"
-    << (p.coarse_graining == 0.0
-            ? ", chosen for the budget of " + yaml_number(p.wall_time_budget) + " s"
-            : "")
-    << ").\n"
-    << "name: " << p.name << "\n"
-    << "materials:\n";
-  const std::string& mat = p.material;
-  if (!p.custom) {
-    y << "  - {preset: " << mat << "}\n";
-  } else {
-    const CustomMaterial& c = p.custom_material;
-    y << "  - {name: " << c.name << ", density: " << yaml_number(c.density)
-      << ", shear_modulus: " << yaml_number(c.shear_modulus)
-      << ", poisson_ratio: " << yaml_number(c.poisson_ratio) << "}\n";
+  Expansion x;
+  x.bed = bed;
+  x.s = s;
+  x.v = v;
+  x.usable = usable;
+  x.inlet_length = inlet_length;
+  x.belt_clearance = loading.belt_height(0.5 * usable, section.trough_angle);
+  x.centre_roll = loading.centre_roll;
+  x.skirt = std::max(0.08, 2.5 * loading.area() / usable);
+  x.throughput = throughput;
+  x.capacity = capacity;
+  x.chute_low = chute_low;
+  x.chute_x0 = chute_x0;
+  x.chute_z0 = chute_z0;
+  x.lump_radius = lump.bounding_radius;
+  x.clump = clump.has_value();
+  x.density = bulk.density;
+
+  std::ostringstream comment;
+  comment << std::setprecision(4) << "Generated by chutewear from the transfer_chute scenario "
+          << root.file() << "\n"
+          << "(docs/transfer-chute.md). World frame: x along the belt travel, y across, z up; the\n"
+          << "belt surface leaves the head pulley at the origin. The stream lands "
+          << yaml_number(g.impact_x) << " m ahead\nand " << yaml_number(h) << " m below it at "
+          << yaml_number(g.impact_speed) << " m/s (released at " << yaml_number(g.release)
+          << " m/s of the belt's " << yaml_number(v) << " m/s); the chute is centred there.\n"
+          << "Belt: ISO 5048 cross-section " << loading.area() << " m² (usable width " << usable
+          << " m, centre roll " << loading.centre_roll << " m, surcharge " << p.surcharge_angle
+          << "°), capacity " << capacity * 3.6 << " t/h = " << capacity << " kg/s at bulk density "
+          << bulk_density << " kg/m³;\nfed " << throughput * 3.6 << " t/h ("
+          << 100.0 * throughput / capacity << " % of capacity) through the "
+          << (bed ? "belt-bed inlet" : "feed hopper") << ".\n"
+          << "Coarse graining: lumps scaled by s = " << s << " (" << 2000.0 * lump.bounding_radius
+          << " mm across, " << lump.spheres << " sub-spheres; estimated " << std::llround(estimate)
+          << " s of wall time on 2 cores"
+          << (p.coarse_graining == 0.0
+                  ? ", chosen for the budget of " + yaml_number(p.wall_time_budget) + " s"
+                  : "")
+          << ").\nWear is fitted from chute.steady_from = " << yaml_number(g.steady_from)
+          << " s; the stream arrives at about " << yaml_number(g.arrival) << " s.";
+
+  YAML::Node doc;
+  doc["name"] = p.name;
+  add_materials(p, doc);
+  if (clump) {
+    YAML::Node c = yaml_flow_map();
+    c["name"] = "lump";
+    c["preset"] = p.clump;
+    c["scale"] = yaml_number(s);
+    doc["clumps"].push_back(c);
   }
-  y << "  - {preset: steel}\n  - {preset: belt}\n";
-  if (p.custom) {
-    // A custom material has no preset pairs: its interactions with itself, the steel and the
-    // belt (the wall values for both geometries, as the presets do, docs/materials.md).
-    const CustomMaterial& c = p.custom_material;
-    const std::string e = yaml_number(c.restitution);
-    y << "interactions:\n"
-      << "  - {materials: [" << mat << ", " << mat << "], restitution: " << e
-      << ", sliding_friction: " << yaml_number(c.sliding_friction)
-      << ", rolling_friction: " << yaml_number(c.rolling_friction) << "}\n";
-    for (const char* wall : {"steel", "belt"})
-      y << "  - {materials: [" << mat << ", " << wall << "], restitution: " << e
-        << ", sliding_friction: " << yaml_number(c.wall_sliding_friction)
-        << ", rolling_friction: " << yaml_number(c.wall_rolling_friction)
-        << ", archard_coefficient: " << yaml_number(c.archard_coefficient) << "}\n";
-  }
-  if (clump)
-    y << "clumps:\n  - {name: lump, preset: " << p.clump << ", scale: " << yaml_number(s) << "}\n";
-  y << "time_step: {rayleigh_fraction: " << yaml_number(kRayleighFraction)
-    << ", impact_velocity: " << yaml_number(1.1 * g.impact_speed) << "}\n"
-    << "end_time: " << yaml_number(p.end_time) << "\n"
-    << "factories:\n  - name: feed\n";
-  if (bed) {
-    // The loaded belt's bed: a box over the usable width whose floor clears the wings; the
-    // lumps start at belt speed and 1.5 m/s downwards and land in the trough, as from a loading
-    // chute. Fresh volume leaves the box through its front (belt speed) and its floor (the
-    // fall), b (H v + L w); the box is tall enough that the throughput needs no more than 7 %
-    // of that volume as solid (random insertion of lumps jams at a few tens of per cent).
-    const double clear = loading.belt_height(0.5 * usable, section.trough_angle);
-    const double w = kInletFallSpeed, solid = 0.07;
-    const double height =
-        std::max(4.0 * lump.bounding_radius,
-                 (throughput / (bulk.density * solid * usable) - inlet_length * w) / v);
-    const double x0 = -g.belt_length + 0.02;
-    y << "    region: {box: {min: " << vec(x0, -0.5 * usable, clear + 0.005)
-      << ", max: " << vec(x0 + inlet_length, 0.5 * usable, clear + 0.005 + height) << "}}\n"
-      << "    insert_every: 0.01\n"
-      << "    velocity: " << vec(v, 0, -w) << "\n";
-  } else {
-    const double hopper_x = -g.belt_length + 0.2, gap = 0.06, hopper_h = 0.25;
-    y << "    region: {box: {min: " << vec(hopper_x - 0.1, -0.1, gap + hopper_h - 0.08)
-      << ", max: " << vec(hopper_x + 0.1, 0.1, gap + hopper_h - 0.02) << "}}\n"
-      << "    velocity: [0, 0, -1]\n";
-  }
-  y << "    material: " << mat << "\n";
-  if (clump)
-    y << "    clump: lump\n";
-  else
-    y << "    radius: " << yaml_number(lump.bounding_radius) << "\n";
-  y << "    mass_rate: " << yaml_number(throughput) << "\n"
-    << "    seed: " << p.seed << "\n"
-    << "outflows:\n  - {name: exit, beyond_plane: {point: " << vec(0, 0, chute_low - 0.1)
-    << ", normal: [0, 0, -1]}}\n"
-    << "walls:\n";
-  const std::string belt_motion = "surface_velocity: " + vec(v, 0, 0);
-  const std::string L = yaml_number(g.belt_length);
-  if (p.belt_shape == "flat") {
-    y << "  - {kind: plate, name: belt, material: belt, length: " << L
-      << ", width: " << yaml_number(b) << ", triangle_size: 0.05, " << belt_motion
-      << ",\n     placement: {translate: " << vec(-g.belt_length, -0.5 * b, 0) << "}}\n";
-    // Skirt boards along both edges keep the flat bed on the belt.
-    const double skirt = std::max(0.08, 2.5 * loading.area() / usable);
-    y << "  - {kind: plate, name: skirt_left, material: steel, length: " << L
-      << ", width: " << yaml_number(skirt) << ", triangle_size: 0.05,\n     placement: {translate: "
-      << vec(-g.belt_length, -0.5 * b, skirt) << ", axis: [1, 0, 0], angle_deg: -90}}\n"
-      << "  - {kind: plate, name: skirt_right, material: steel, length: " << L
-      << ", width: " << yaml_number(skirt)
-      << ", triangle_size: 0.05,\n     placement: {translate: " << vec(-g.belt_length, 0.5 * b, 0)
-      << ", axis: [1, 0, 0], angle_deg: 90}}\n";
-  } else {
-    // Three-roll trough: the centre roll's length l3 flat and two wings at the trough angle
-    // (the arc-shaped bed of the paper's Figure 5; roll lengths as in io/belt_capacity.hpp).
-    const double l3 = loading.centre_roll, wing = 0.5 * (b - l3), lam = p.trough_angle * kDeg;
-    y << "  - {kind: plate, name: belt, material: belt, length: " << L
-      << ", width: " << yaml_number(l3) << ", triangle_size: 0.05, " << belt_motion
-      << ",\n     placement: {translate: " << vec(-g.belt_length, -0.5 * l3, 0) << "}}\n"
-      << "  - {kind: plate, name: belt_wing_right, material: belt, length: " << L
-      << ", width: " << yaml_number(wing) << ", triangle_size: 0.05, " << belt_motion
-      << ",\n     placement: {translate: " << vec(-g.belt_length, 0.5 * l3, 0)
-      << ", axis: [1, 0, 0], angle_deg: " << yaml_number(p.trough_angle) << "}}\n"
-      << "  - {kind: plate, name: belt_wing_left, material: belt, length: " << L
-      << ", width: " << yaml_number(wing) << ", triangle_size: 0.05, " << belt_motion
-      << ",\n     placement: {translate: "
-      << vec(-g.belt_length, -0.5 * l3 - wing * std::cos(lam), wing * std::sin(lam))
-      << ", axis: [1, 0, 0], angle_deg: " << yaml_number(-p.trough_angle) << "}}\n";
-  }
-  y << "  - {kind: cylinder, name: head_pulley, material: belt, radius: " << yaml_number(r_pulley)
-    << ", height: " << yaml_number(b) << ", segments: 32, normals: outside,\n"
-    << "     placement: {translate: " << vec(0, -0.5 * b, -r_pulley)
-    << ", axis: [1, 0, 0], angle_deg: -90},\n"
-    << "     surface_rotation: {axis_point: " << vec(0, 0, -r_pulley)
-    << ", axis: [0, 1, 0], angular_speed: " << yaml_number(v / r_pulley) << "}}\n";
-  if (!bed) {
-    // Feed hopper over the belt's tail, its outlet 6 cm above the belt.
-    const double hopper_x = -g.belt_length + 0.2;
-    y << "  - {kind: hopper, name: hopper, material: steel, top_length: 0.35, top_width: "
-      << yaml_number(std::min(0.35, 0.9 * b))
-      << ",\n     outlet_length: 0.2, outlet_width: " << yaml_number(std::min(0.25, 0.65 * b))
-      << ", height: 0.25, triangle_size: 0.05,\n     placement: {translate: "
-      << vec(hopper_x, 0, 0.06) << "}}\n";
-  }
-  y << "  - {kind: plate, name: chute, material: steel, length: " << yaml_number(p.chute_length)
-    << ", width: " << yaml_number(p.chute_width)
-    << ", triangle_size: " << yaml_number(p.triangle_size)
-    << ",\n     placement: {translate: " << vec(chute_x0, -0.5 * p.chute_width, chute_z0)
-    << ", axis: [0, 1, 0], angle_deg: " << yaml_number(alpha) << "}}\n"
-    << "chute:\n  mesh: chute\n"
-    << "  plate: {thickness: " << yaml_number(p.plate_thickness)
-    << ", youngs_modulus: " << yaml_number(p.youngs_modulus) << "}\n"
-    << "  liner: {thickness: " << yaml_number(p.liner_thickness)
-    << ", youngs_modulus: " << yaml_number(p.youngs_modulus) << "}\n"
-    << "  supports: " << p.supports << "\n"
-    << "  steady_from: " << yaml_number(g.steady_from) << "   # the stream arrives at about "
-    << yaml_number(g.arrival) << " s\n"
-    << "  steady_error: " << yaml_number(p.steady_error) << "\n"
-    << "  duty: {hours_per_year: " << yaml_number(p.hours_per_year)
-    << ", throughput: " << yaml_number(throughput) << ", belt_capacity: " << yaml_number(capacity)
-    << ", coarse_graining: " << yaml_number(s) << "}\n"
-    << "  coupling: {mode: " << p.coupling_mode
-    << ", interval: " << yaml_number(p.coupling_interval)
-    << ", tolerance: " << yaml_number(p.tolerance) << ", max_iterations: " << p.max_iterations
-    << "}\n"
-    << "wear:\n  averaging_window: " << yaml_number(p.coupling_interval) << "\n"
-    << "outputs:\n  every: " << yaml_number(p.frame_every)
-    << "\n  timeseries_every: " << yaml_number(std::min(0.02, p.frame_every)) << "\n";
-  return y.str();
+  doc["time_step"] = yaml_flow_map();
+  doc["time_step"]["rayleigh_fraction"] = yaml_number(kRayleighFraction);
+  doc["time_step"]["impact_velocity"] = yaml_number(1.1 * g.impact_speed);
+  doc["end_time"] = yaml_number(p.end_time);
+  doc["factories"].push_back(feed_factory(p, g, x));
+  YAML::Node exit = yaml_flow_map();
+  exit["name"] = "exit";
+  exit["beyond_plane"] = yaml_flow_map();
+  exit["beyond_plane"]["point"] = yaml_numbers({0, 0, chute_low - 0.1});
+  exit["beyond_plane"]["normal"] = yaml_numbers({0, 0, -1});
+  doc["outflows"].push_back(exit);
+  doc["walls"] = walls(p, g, x);
+  doc["chute"] = chute_section(p, g, x);
+  doc["wear"]["averaging_window"] = yaml_number(p.coupling_interval);
+  doc["outputs"]["every"] = yaml_number(p.frame_every);
+  doc["outputs"]["timeseries_every"] = yaml_number(std::min(0.02, p.frame_every));
+  return yaml_document(comment.str(), doc);
 }
 
 }  // namespace chutewear
