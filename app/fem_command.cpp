@@ -4,6 +4,7 @@
 #include "core/error.hpp"
 #include "fem/fem_case.hpp"
 #include "fem/fem_run.hpp"
+#include "io/output_folder.hpp"
 
 #include <cstdio>
 #include <iostream>
@@ -14,8 +15,10 @@ int run_fem_command(const std::string& case_path, const std::string& out_dir, bo
   try {
     const fem::FemCase c = fem::read_fem_case(case_path);
     for (const std::string& w : c.warnings) std::cerr << "warning: " << w << '\n';
-    const fem::FemResult r = fem::solve_fem_case(c);
     const std::string dir = out_dir.empty() ? "results/" + c.name : out_dir;
+    check_output_folder(dir);
+    const fem::FemResult r = fem::solve_fem_case(c);
+    const OutputFolderLock lock(dir);
     fem::write_fem_outputs(dir, c, r);
     if (!quiet) {
       for (const std::string& note : c.notes) std::printf("note: %s\n", note.c_str());

@@ -23,12 +23,16 @@ std::string read_folder_name(const YamlNode& node) {
   return name;
 }
 
-OutputFolderLock::OutputFolderLock(const std::string& dir) {
-  namespace fs = std::filesystem;
+void check_output_folder(const std::string& dir) {
   std::error_code ec;
-  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+  if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec))
     throw InputError(dir + ": exists and is not a folder; give --out a folder (new or existing)");
-  fs::create_directories(dir, ec);
+}
+
+OutputFolderLock::OutputFolderLock(const std::string& dir) {
+  check_output_folder(dir);
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError(dir + ": cannot create the output folder: " + ec.message());
   const std::string path = dir + "/.chutewear.lock";
   fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);

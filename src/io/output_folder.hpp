@@ -14,6 +14,10 @@ namespace chutewear {
 /// '\\', so a run cannot write outside results/ or straight into it.
 std::string read_folder_name(const YamlNode& node);
 
+/// Throws InputError (bad --out) when `dir` exists and is not a folder: a command calls it
+/// before its work, so nothing is computed for a folder that cannot be written.
+void check_output_folder(const std::string& dir);
+
 /// Creates `dir` (and its parents) and takes an exclusive flock(2) on DIR/.chutewear.lock,
 /// which the kernel releases when the process ends, however it ends. The lock file holds the
 /// owner's process id for the message a second run gets.

@@ -13,7 +13,7 @@ import tempfile
 import time
 import unittest
 
-from test_cli import BIN, HERE, TINY, run
+from test_cli import BIN, HERE, ROOT, TINY, run
 
 STREAM = os.path.join(HERE, "cases", "stream_on_plate.yaml")
 
@@ -205,6 +205,19 @@ class OutputFolder(unittest.TestCase):
             self.assertIn("not a folder", r.stderr)
             with open(path) as f:
                 self.assertEqual(f.read(), "mine\n")
+
+    def test_fem_out_naming_a_file(self):
+        """`fem --out FILE` gave exit 1 after solving; now exit 2 before, as `run` does."""
+        plate = os.path.join(ROOT, "cases", "plate", "case.yaml")
+        with tempfile.TemporaryDirectory() as d:
+            path = write(d, "taken", "mine\n")
+            r = run("fem", plate, "--out", path, "--quiet")
+            self.assertEqual(r.returncode, 2, r.stderr)
+            self.assertIn(path, r.stderr)
+            self.assertIn("not a folder", r.stderr)
+            with open(path) as f:
+                self.assertEqual(f.read(), "mine\n")
+            self.assertEqual(os.listdir(d), ["taken"])
 
     def test_case_names_that_are_not_folder_names(self):
         """Item 11: `name: ../escape` wrote outside results/, an empty name into results/."""
