@@ -11,6 +11,7 @@
 
 #include "core/error.hpp"
 #include "io/case.hpp"
+#include "io/output_folder.hpp"
 #include "io/yaml_reader.hpp"
 
 namespace chutewear {
@@ -96,7 +97,7 @@ Study read_study(const std::string& path) {
   root.allow_only({"study", "base", "vary", "set", "run"});
   Study s;
   s.file = path;
-  s.name = root["study"].text();
+  s.name = read_folder_name(root["study"]);
   const YamlNode base = root["base"];
   fs::path base_path = base.text();
   if (base_path.is_relative()) base_path = fs::path(path).parent_path() / base_path;

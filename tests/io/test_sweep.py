@@ -124,6 +124,21 @@ class BadStudies(unittest.TestCase):
         self.check_refused(STUDY.replace("[0.1, 0.15]", "[0.1, 1.5]"),
                            "case end_time-0.3_rayleigh_fraction-1.5 is not valid")
 
+    def test_study_names_that_are_not_folder_names(self):
+        """`study: ../escape` wrote the study beside results/, `study: ''` straight into it."""
+        for name in ("../escape", "''", "a/b", ".."):
+            with tempfile.TemporaryDirectory() as d:
+                study = write_study(d, STUDY.replace("study: tiny-study", "study: " + name))
+                work = os.path.join(d, "work")
+                os.mkdir(work)
+                r = subprocess.run([BIN, "sweep", study, "--quiet"], cwd=work,
+                                   capture_output=True, text=True, timeout=120)
+                self.assertEqual(r.returncode, 2, name + ": " + r.stderr)
+                self.assertIn(study + ":1: study", r.stderr)
+                self.assertIn("must be a folder name", r.stderr)
+                self.assertEqual(sorted(os.listdir(d)), ["study.yaml", "work"], name)
+                self.assertEqual(os.listdir(work), [], name)
+
     def test_missing_base(self):
         self.check_refused(STUDY.replace(BASE, BASE + ".missing"), "no such file")
 
