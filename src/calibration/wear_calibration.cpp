@@ -8,11 +8,11 @@
 #include <iomanip>
 #include <numbers>
 #include <sstream>
-#include <thread>
 
 #include "calibration/material_file.hpp"
 #include "core/diagnostics.hpp"
 #include "core/error.hpp"
+#include "dem/parallel.hpp"
 #include "io/vtk_writer.hpp"
 #include "run/case_runner.hpp"
 
@@ -111,8 +111,9 @@ json calibrate_wear(const std::string& path, double measured_mm_h, const std::st
   c.expanded = text;
   RunOptions options;
   options.out_dir = out_dir + "/run";
-  options.threads =
-      static_cast<int>(std::max(1u, std::min(2u, std::thread::hardware_concurrency())));
+  // Two threads, as the bundled rig was run, or fewer where this process may use fewer cores
+  // (affinity mask, cgroup quota: dem/parallel.hpp).
+  options.threads = std::min(2, available_cores());
   Diagnostics diag(false);
   log("wear tester run: " + std::to_string(wear_tester_grain_count(p)) + " grains, W_ref " +
       number_text(p.archard_reference) + " 1/Pa, to " + number_text(p.end_time) + " s");

@@ -6,10 +6,11 @@ import csv
 import json
 import os
 import re
+import subprocess
 import tempfile
 import unittest
 
-from test_cli import ROOT, run
+from test_cli import BIN, ROOT, run
 
 DISC = os.path.join(ROOT, "cases", "disc-tester", "case.yaml")
 WEAR = os.path.join(ROOT, "cases", "wear-tester", "case.yaml")
@@ -129,6 +130,22 @@ class CalibrationCli(unittest.TestCase):
         self.assertEqual(len(rows), 4 + 4 + 1)  # two faces of 4 rings and the rim
         with open(os.path.join(out, "material.yaml")) as f:
             self.assertIn("archard_coefficient: %.6g" % w, f.read())
+
+    def test_wear_calibration_runs_on_the_cores_it_may_use(self):
+        """It took min(2, hardware_concurrency) threads, 2 even when bound to one core (a batch
+        system's binding, taskset); now min(2, available cores), as `run` (AvailableCores.*)."""
+        if len(os.sched_getaffinity(0)) < 2:
+            self.skipTest("needs a machine with 2 or more cores to tell the counts apart")
+        one = min(os.sched_getaffinity(0))
+        with open(WEAR) as f:
+            cfg = self.write("wear.yaml", shortened_wear(f.read()))
+        out = os.path.join(self.d, "wear")
+        r = subprocess.run([BIN, "calibrate", "wear", cfg, "--measured-depth", "0.079mm",
+                            "--duration", "70d", "--out", out], capture_output=True, text=True,
+                           timeout=600, preexec_fn=lambda: os.sched_setaffinity(0, {one}))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(os.path.join(out, "run", "summary.json")) as f:
+            self.assertEqual(json.load(f)["threads"], 1)
 
 
 if __name__ == "__main__":
