@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/error.hpp"
 #include "dem/parallel.hpp"
 
 namespace chutewear {
@@ -116,9 +117,10 @@ struct Grid {
   std::vector<Slot> slot;                 // slot[s]: the sphere items[s]
   std::vector<std::uint32_t> body;        // body[s]: the body of items[s]
 
+  // Clamped as a double, then converted: far from `lo` the cell number exceeds an int (and
+  // v − lo may overflow to inf), which a conversion first would make undefined.
   int clamp_coord(double v, double lo_v, int n) const {
-    const int c = static_cast<int>((v - lo_v) * inv_cell);
-    return std::clamp(c, 0, n - 1);
+    return static_cast<int>(std::clamp((v - lo_v) * inv_cell, 0.0, static_cast<double>(n - 1)));
   }
   std::size_t cell_of(const Vec3& p, int& cx, int& cy, int& cz) const {
     cx = clamp_coord(p.x, lo.x, nx);
@@ -145,11 +147,14 @@ void make_grid(const std::vector<Vec3>& x, const std::vector<double>& radius,
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(x.size());
   double lo_x = std::numeric_limits<double>::max(), lo_y = lo_x, lo_z = lo_x;
   double hi_x = -lo_x, hi_y = hi_x, hi_z = hi_x;
-#pragma omp parallel for schedule(static) if (parallel) reduction(min                 \
-                                                                  : lo_x, lo_y, lo_z) \
-    reduction(max                                                                     \
+  std::ptrdiff_t first_bad = n;  // the first sphere whose position is not finite
+#pragma omp parallel for schedule(static) if (parallel) reduction(min                            \
+                                                                  : lo_x, lo_y, lo_z, first_bad) \
+    reduction(max                                                                                \
               : hi_x, hi_y, hi_z)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
+    if (!(std::isfinite(x[i].x) && std::isfinite(x[i].y) && std::isfinite(x[i].z)))
+      first_bad = std::min(first_bad, i);
     lo_x = std::min(lo_x, x[i].x);
     lo_y = std::min(lo_y, x[i].y);
     lo_z = std::min(lo_z, x[i].z);
@@ -157,27 +162,35 @@ void make_grid(const std::vector<Vec3>& x, const std::vector<double>& radius,
     hi_y = std::max(hi_y, x[i].y);
     hi_z = std::max(hi_z, x[i].z);
   }
+  if (first_bad < n) {
+    const Vec3& p = x[static_cast<std::size_t>(first_bad)];
+    throw RunError("sphere " + std::to_string(first_bad) + " (of radius " +
+                   number_text(radius[static_cast<std::size_t>(first_bad)]) +
+                   " m) is at a position that is not finite (" + number_text(p.x) + ", " +
+                   number_text(p.y) + ", " + number_text(p.z) +
+                   "): the run has become unstable; a smaller time step (time_step) may help");
+  }
   const Vec3 lo{lo_x, lo_y, lo_z}, hi{hi_x, hi_y, hi_z};
   // A few escaped particles must not blow up the grid: grow cells until there are at most
-  // ~16 cells per particle (a coarse grid is still correct, only slower). The list does not
-  // depend on the cell size, only the time to build it.
-  const double max_cells = 16.0 * static_cast<double>(n) + 64.0;
+  // ~16 cells per particle (a coarse grid is still correct, only slower), and never more than
+  // an int (and the uint32 cell index) holds. The list does not depend on the cell size, only
+  // the time to build it. Cells along an axis are counted as doubles, from half the extent
+  // over half the cell (hi − lo itself overflows for spheres near ±1.8e308 m): the counts
+  // are converted to int only once they fit.
+  const double max_cells = std::min(16.0 * static_cast<double>(n) + 64.0,
+                                    static_cast<double>(std::numeric_limits<std::int32_t>::max()));
+  const auto cells_along = [&](int d) {
+    return std::floor((0.5 * hi[d] - 0.5 * lo[d]) / (0.5 * cell)) + 1.0;
+  };
+  // First a cell no axis alone holds more than max_cells of, then growth in 10 % steps until
+  // their product fits (a few hundred steps at most).
+  for (int d = 0; d < 3; ++d)
+    cell = std::max(cell, (0.5 * hi[d] - 0.5 * lo[d]) / (0.5 * max_cells));
   Grid& g = ws.grid;
-  for (;;) {
-    double cells = 1.0;
-    int dims[3];
-    for (int d = 0; d < 3; ++d) {
-      dims[d] = static_cast<int>(std::floor((hi[d] - lo[d]) / cell)) + 1;
-      cells *= dims[d];
-    }
-    if (cells <= max_cells) {
-      g.nx = dims[0];
-      g.ny = dims[1];
-      g.nz = dims[2];
-      break;
-    }
-    cell *= 1.1;
-  }
+  while (cells_along(0) * cells_along(1) * cells_along(2) > max_cells) cell *= 1.1;
+  g.nx = static_cast<int>(cells_along(0));
+  g.ny = static_cast<int>(cells_along(1));
+  g.nz = static_cast<int>(cells_along(2));
   g.lo = lo;
   g.inv_cell = 1.0 / cell;
   const std::size_t n_cells = static_cast<std::size_t>(g.nx) * g.ny * g.nz;

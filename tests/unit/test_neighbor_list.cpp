@@ -6,6 +6,7 @@
 #include <cmath>
 #include <set>
 
+#include "core/error.hpp"
 #include "dem/fill.hpp"
 #include "dem/neighbor_list.hpp"
 #include "dem/solver.hpp"
@@ -141,6 +142,51 @@ TEST(NeighborList, SameListForAnyThreadCount) {
   EXPECT_EQ(clumps_one.in_start, clumps_three.in_start);
   EXPECT_EQ(clumps_one.in_pair, clumps_three.in_pair);
   omp_set_num_threads(threads);
+}
+
+// A sphere that escapes far (a failed wall, a fast ejection with no outflow) must neither
+// overflow the grid's int cell counts (1e9 m is 2.5e11 cells of 4 mm: the count wrapped negative
+// and the grid asked for 2⁶⁴ cells) nor make it huge, nor hang its sizing (±1.5e308 m: the
+// extent itself overflows a double): the list is still exactly the O(N²) one, with the pair of
+// the two escaped spheres that touch each other.
+TEST(NeighborList, SpheresEscapedFarAwayStillGiveTheExactList) {
+  const std::vector<Vec3> far = {{1e9, 0.0, 0.0},    {0.0, -1e15, 0.02},  {0.0, 0.0, 1e300},
+                                 {-3e12, 4e11, 0.0}, {1.5e308, 0.0, 0.0}, {-1.5e308, 0.0, 0.0}};
+  for (std::size_t e = 0; e < far.size(); ++e) {
+    // Odd cases above kMinParallel spheres: the parallel bounding box and sort too.
+    Cloud c = random_cloud(e % 2 ? 1500 : 400, 0.001, 0.002, 21 + e, 0.05);
+    c.x.push_back(far[e]);
+    c.r.push_back(0.001);
+    c.x.push_back(far[e] + Vec3{0.0, 0.0015, 0.0});  // touches the one before at up to 1e9 m
+    c.r.push_back(0.001);
+    if (e + 1 == far.size()) {  // both extremes at once
+      c.x.push_back(far[e - 1]);
+      c.r.push_back(0.001);
+    }
+    NeighborList l;
+    build_neighbor_list(c.x, c.r, 0.0005, l);
+    const auto expected = brute_force_pairs(c.x, c.r, 0.0005);
+    EXPECT_EQ(as_pairs(l), expected)
+        << "escaped to " << far[e].x << ", " << far[e].y << ", " << far[e].z;
+  }
+}
+
+// A position that is not finite (a run that became unstable) cannot be placed in any cell:
+// the build stops with a RunError naming the sphere and its position.
+TEST(NeighborList, ANonFinitePositionIsARunErrorNamingTheSphere) {
+  for (double bad : {std::nan(""), HUGE_VAL, -HUGE_VAL}) {
+    Cloud c = random_cloud(std::isnan(bad) ? 300 : 1500, 0.001, 0.002, 31, 0.05);
+    c.x[17].y = bad;
+    NeighborList l;
+    try {
+      build_neighbor_list(c.x, c.r, 0.0005, l);
+      ADD_FAILURE() << "no error for a position " << bad;
+    } catch (const RunError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("sphere 17"), std::string::npos) << what;
+      EXPECT_NE(what.find("not finite"), std::string::npos) << what;
+    }
+  }
 }
 
 TEST(NeighborList, OutdatedOnlyAfterHalfTheSkin) {
