@@ -189,6 +189,27 @@ class PartialReport(unittest.TestCase):
                 self.assertIn(text, box.group(1))
 
 
+class NumberFormats(unittest.TestCase):
+    """The answer's figures carry the digits their standard error supports."""
+
+    def formats(self, expressions):
+        code = ("import sys; sys.path.insert(0, sys.argv[1]); import chute_report as c; "
+                + "; ".join(f"print(c.{e})" for e in expressions))
+        r = subprocess.run(["/usr/bin/python3", "-c", code, os.path.dirname(SCRIPT)],
+                           capture_output=True, text=True, timeout=60)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        return r.stdout.splitlines()
+
+    def test_value_and_error_to_two_significant_digits_of_the_error(self):
+        self.assertEqual(self.formats(["format_uncertain(1.4125, 0.05166)",
+                                       "format_uncertain(0.0712893, 0.000491)",
+                                       "format_uncertain(1234.5, 67.0)",
+                                       "format_rounded(42476.94)",
+                                       "format_rounded(7.0795)"]),
+                         ["1.413 ± 0.052", "0.07129 ± 0.00049", "1,234 ± 67", "42,500",
+                          "7.08"])
+
+
 class BadInput(unittest.TestCase):
     """Exit code 2 and a message naming the path."""
 

@@ -328,6 +328,25 @@ def format_number(x):
     return f"{mantissa}&#8239;×&#8239;10<sup>{int(exponent)}</sup>".replace("-", "−")
 
 
+def format_uncertain(value, error):
+    """value ± error with the error to 2 significant digits and the value to the same decimal
+    place (the rule of the GUM, JCGM 100:2008 §7.2.6): 1.413 ± 0.05166 → 1.41 ± 0.052."""
+    if not (math.isfinite(value) and math.isfinite(error)) or error <= 0:
+        return f"{format_number(value)} ± {format_number(error)}"
+    decimals = max(0, 1 - math.floor(math.log10(error)))
+    if decimals > 6:
+        return f"{format_number(value)} ± {format_number(error)}"
+    return f"{value:,.{decimals}f} ± {error:,.{decimals}f}"
+
+
+def format_rounded(x, digits=3):
+    """A number rounded to `digits` significant digits, as format_number writes it (a life of
+    42 476.9 h, known to a few per cent, reads 42,500 h)."""
+    if not isinstance(x, (int, float)) or x == 0 or not math.isfinite(x):
+        return format_number(x)
+    return format_number(float(f"{x:.{digits - 1}e}"))
+
+
 def quantity_value(node):
     """The value of a summary quantity ({"value", "unit"} or a bare number), None if absent."""
     return node.get("value") if isinstance(node, dict) else node
@@ -542,14 +561,18 @@ def answer_rows(wear, duty):
         w = wear.get(key)
         if not isinstance(w, dict):
             continue
-        life = ("not estimated" if "liner_life_hours" not in w else
-                f"{format_number(w['liner_life_hours'])} h = "
-                f"{format_number(w['liner_life_years'])} years")
+        life = "not estimated"
+        if "liner_life_hours" in w:
+            life = f"{format_rounded(w['liner_life_hours'])} h"
+            span = w.get("liner_life_hours_range")
+            if isinstance(span, list) and len(span) == 2:
+                life += f" ({format_rounded(span[0])}–{format_rounded(span[1])})"
+            life += f" = {format_rounded(w['liner_life_years'])} years"
         rows.append((label,
-                     f"{format_number(w['mm_per_year'])} ± "
-                     f"{format_number(w['mm_per_year_std_error'])} mm/year",
-                     f"{format_number(w['mm_per_hour'])} mm/h; "
-                     + (f"{format_number(w['mm_per_million_tonnes'])} mm per Mt; "
+                     format_uncertain(w['mm_per_year'], w['mm_per_year_std_error'])
+                     + " mm/year",
+                     f"{format_rounded(w['mm_per_hour'])} mm/h; "
+                     + (f"{format_rounded(w['mm_per_million_tonnes'])} mm per Mt; "
                         if "mm_per_million_tonnes" in w else "")
                      + f"liner life {life}"))
     return rows
@@ -573,7 +596,7 @@ def answer_section(summary):
     head.append(f"lumps upscaled {format_number(chute.get('coarse_graining', 1))}×")
     state = ("steady" if rate.get("steady") else "<strong>not steady</strong>")
     window = rate.get("window") or [0, 0]
-    note = (f"Wear rate {state}: batch means over t = {window[0]:g}–{window[1]:g} s "
+    note = (f"Wear rate {state}: batch means over t = {window[0]:.3g}–{window[1]:.3g} s "
             f"({count_html(rate.get('batches'))} batches), ± one standard error"
             + ("; the run stopped once it was steady" if rate.get("stopped_when_steady")
                else "") + ".")
