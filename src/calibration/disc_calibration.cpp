@@ -28,13 +28,6 @@ std::string run_name(std::size_t k) {
   return s.str();
 }
 
-json coefficients_json(const FrictionCoefficients& f) {
-  return {{"mu_s_pp", f.mu_s_pp},
-          {"mu_r_pp", f.mu_r_pp},
-          {"mu_s_pg", f.mu_s_pg},
-          {"mu_r_pg", f.mu_r_pg}};
-}
-
 // The DEM side of the search: each batch's points run c.workers at a time, numbered in the
 // order the search asks for them; wall times are kept for doe.csv.
 struct DemEvaluator {
@@ -87,6 +80,13 @@ std::string doe_csv(const DiscCalibration& c, const SearchResult& r,
 }
 
 }  // namespace
+
+json coefficients_json(const FrictionCoefficients& f) {
+  return {{"mu_s_pp", f.mu_s_pp},
+          {"mu_r_pp", f.mu_r_pp},
+          {"mu_s_pg", f.mu_s_pg},
+          {"mu_r_pg", f.mu_r_pg}};
+}
 
 json calibrate_disc(const DiscCalibration& c, const std::string& out_dir, const ProgressLog& log) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -143,6 +143,7 @@ json calibrate_disc(const DiscCalibration& c, const std::string& out_dir, const 
                     {"config", c.file},
                     {"measured", c.measured_path},
                     {"material", c.rig.grains.material},
+                    {"material_file", c.rig.grains.material_file},
                     {"best", coefficients_json(best)},
                     {"error_m", best_error},
                     {"best_is_confirmation", confirmed_best},

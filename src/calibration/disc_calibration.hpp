@@ -15,6 +15,9 @@ namespace chutewear {
 /// Receives one line of progress (a run finished, a phase started).
 using ProgressLog = std::function<void(const std::string&)>;
 
+/// The four coefficients as {"mu_s_pp": …, "mu_r_pp": …, "mu_s_pg": …, "mu_r_pg": …}.
+nlohmann::json coefficients_json(const FrictionCoefficients& f);
+
 /// Runs the search of `c` (DEM runs in out_dir/runs/NNN, `c.workers` at a time), then the
 /// confirmation run at the last surrogate optimum (out_dir/confirmation, frames kept), and
 /// writes out_dir/doe.csv, confirmation_profile.csv, material.yaml and calibration.json (returned).

@@ -174,6 +174,8 @@ json calibrate_wear(const std::string& path, double measured_mm_h, const std::st
       {"calibration", "wear"},
       {"config", path},
       {"material", p.grains.material},
+      {"material_file", p.grains.material_file},
+      {"friction", coefficients_json(p.grains.coefficients)},
       {"measured_rate_mm_h", measured_mm_h},
       {"reference_archard_1_Pa", p.archard_reference},
       {"simulated_rate_mm_h", sim_mm_h},
@@ -196,7 +198,10 @@ json calibrate_wear(const std::string& path, double measured_mm_h, const std::st
   comment << "Calibrated by chutewear calibrate wear " << path << " (docs/calibration.md):\n"
           << "measured " << measured_mm_h << " mm/h, simulated " << sim_mm_h
           << " mm/h at W_ref = " << p.archard_reference << " 1/Pa -> W = " << w << " 1/Pa.\n"
-          << "Friction coefficients: those of the wear tester's configuration.\n"
+          << "Friction coefficients: "
+          << (p.grains.material_file.empty() ? "those of the wear tester's configuration"
+                                             : "from " + p.grains.material_file)
+          << ".\n"
           << "Put these keys at the top of a case (without materials/interactions of its own).";
   write_file_atomically(
       out_dir + "/material.yaml",

@@ -3,5 +3,5 @@ target_sources(chutewear PRIVATE yaml_reader.cpp case_reader.cpp vtk_writer.cpp 
                                  checkpoint.cpp mesh_wall_reader.cpp chute_reader.cpp
                                  transfer_chute_scenario.cpp transfer_chute_params.cpp belt_capacity.cpp scenarios.cpp disc_tester_scenario.cpp
                                  wear_tester_scenario.cpp
-                                 factory_reader.cpp)
+                                 factory_reader.cpp calibrated_material.cpp)
 target_sources(chutewear PRIVATE output_folder.cpp)

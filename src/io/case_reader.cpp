@@ -13,6 +13,7 @@
 #include "dem/fill.hpp"
 #include "dem/material_presets.hpp"
 #include "dem/random_orientation.hpp"
+#include "io/calibrated_material.hpp"
 #include "io/case.hpp"
 #include "io/checkpoint.hpp"
 #include "io/chute_reader.hpp"
@@ -57,11 +58,52 @@ std::optional<Material> preset_material(const YamlNode& m) {
   return std::nullopt;
 }
 
-void read_materials(const YamlNode& root, Case& c) {
+// Adds a material with its echo (returned); a preset's name is kept for the preset interactions.
+json& add_material(Case& c, Material mat, const std::string& preset, bool table4_wear) {
+  if (!preset.empty()) c.material_presets.push_back({mat.name, preset, table4_wear});
+  c.echo["materials"].push_back({{"name", mat.name},
+                                 {"density", with_unit(mat.density, "kg/m^3")},
+                                 {"youngs_modulus", with_unit(mat.youngs_modulus, "Pa")},
+                                 {"shear_modulus", with_unit(mat.shear_modulus(), "Pa")},
+                                 {"poisson_ratio", mat.poisson_ratio}});
+  if (find_bulk_material_preset(preset))
+    c.echo["materials"].back()["wear_coefficient"] = table4_wear ? "table4" : "calibrated";
+  c.world.materials.add(std::move(mat));
+  return c.echo["materials"].back();
+}
+
+// A calibrated material file named by a `materials` entry, with the entry's `file` key.
+struct MaterialFileEntry {
+  CalibratedMaterial material;
+  YamlNode key;
+};
+
+// A `materials` entry `{file: material.yaml}`: the file's bulk preset, steel and belt.
+MaterialFileEntry read_material_file_entry(const YamlNode& m, Case& c) {
+  m.allow_only({"file"});
+  MaterialFileEntry entry{read_calibrated_material(m["file"]), m["file"]};
+  const std::string& bulk = entry.material.bulk;
+  for (const std::string& name : {bulk, std::string("steel"), std::string("belt")}) {
+    m["file"].check(!c.world.materials.find(name),
+                    "the material file brings " + name + ", which the case names too");
+    const auto b = find_bulk_material_preset(name);
+    json& echo = add_material(c, b ? b->material : find_geometry_material_preset(name)->material,
+                              name, false);
+    if (name == bulk) echo["file"] = entry.material.path;
+  }
+  return entry;
+}
+
+std::vector<MaterialFileEntry> read_materials(const YamlNode& root, Case& c) {
   const YamlNode list = root["materials"];
   const auto items = list.elements();
   if (items.empty()) list.fail("at least one material is required");
+  std::vector<MaterialFileEntry> files;
   for (const YamlNode& m : items) {
+    if (m.has("file")) {
+      files.push_back(read_material_file_entry(m, c));
+      continue;
+    }
     m.allow_only({"name", "density", "youngs_modulus", "shear_modulus", "poisson_ratio", "preset",
                   "wear_coefficient"});
     // A preset (docs/materials.md) gives every value; the entry may override any of them.
@@ -93,16 +135,9 @@ void read_materials(const YamlNode& root, Case& c) {
       w->check(w->text() == "calibrated" || w->text() == "table4", "must be calibrated or table4");
       table4_wear = w->text() == "table4";
     }
-    if (preset) c.material_presets.push_back({mat.name, m["preset"].text(), table4_wear});
-    c.echo["materials"].push_back({{"name", mat.name},
-                                   {"density", with_unit(mat.density, "kg/m^3")},
-                                   {"youngs_modulus", with_unit(mat.youngs_modulus, "Pa")},
-                                   {"shear_modulus", with_unit(mat.shear_modulus(), "Pa")},
-                                   {"poisson_ratio", mat.poisson_ratio}});
-    if (bulk)
-      c.echo["materials"].back()["wear_coefficient"] = table4_wear ? "table4" : "calibrated";
-    c.world.materials.add(std::move(mat));
+    add_material(c, std::move(mat), preset ? m["preset"].text() : "", table4_wear);
   }
+  return files;
 }
 
 // The paper's interaction of two preset materials (Tables 2–4): a bulk preset with itself
@@ -130,13 +165,36 @@ std::optional<Interaction> preset_interaction(const Case& c, MaterialId a, Mater
   return x;
 }
 
-void read_interactions(const YamlNode& root, Case& c) {
+// A calibrated material file's pairs: the presets' interactions with its friction (pp; pg for
+// steel and belt alike) and, on steel, its W. Returns the pairs set.
+std::vector<std::pair<MaterialId, MaterialId>> apply_material_file(const MaterialFileEntry& f,
+                                                                   Case& c) {
+  MaterialTable& mt = c.world.materials;
+  const CalibratedMaterial& m = f.material;
+  const MaterialId bulk = *mt.find(m.bulk);
+  std::vector<std::pair<MaterialId, MaterialId>> set;
+  for (const char* other : {"", "steel", "belt"}) {
+    const MaterialId b = *other ? *mt.find(other) : bulk;
+    Interaction x = *preset_interaction(c, bulk, b);
+    x.sliding_friction = b == bulk ? m.friction.mu_s_pp : m.friction.mu_s_pg;
+    x.rolling_friction = b == bulk ? m.friction.mu_r_pp : m.friction.mu_r_pg;
+    if (m.archard && std::string(other) == "steel") x.archard_coefficient = *m.archard;
+    mt.set_interaction(bulk, b, x);
+    set.push_back(std::minmax(bulk, b));
+  }
+  return set;
+}
+
+void read_interactions(const YamlNode& root, Case& c, const std::vector<MaterialFileEntry>& files) {
   MaterialTable& mt = c.world.materials;
   // Pairs of presets start from the paper's values; an entry below overrides any of them.
   for (std::size_t a = 0; a < mt.size(); ++a)
     for (std::size_t b = a; b < mt.size(); ++b)
       if (const auto x = preset_interaction(c, MaterialId(a), MaterialId(b)))
         mt.set_interaction(MaterialId(a), MaterialId(b), *x);
+  std::vector<std::pair<MaterialId, MaterialId>> from_files;
+  for (const MaterialFileEntry& f : files)
+    for (const auto& pair : apply_material_file(f, c)) from_files.push_back(pair);
   std::vector<std::pair<MaterialId, MaterialId>> given;
   const auto list = root.find("interactions");
   for (const YamlNode& in : list ? list->elements() : std::vector<YamlNode>{}) {
@@ -150,6 +208,10 @@ void read_interactions(const YamlNode& root, Case& c) {
     const std::pair<MaterialId, MaterialId> key = std::minmax(a, b);
     if (std::find(given.begin(), given.end(), key) != given.end())
       pair.check(false, "this pair is given twice");
+    if (std::find(from_files.begin(), from_files.end(), key) != from_files.end())
+      pair.check(false,
+                 "this pair is set by a calibrated material file (materials: {file: …}); "
+                 "change it there");
     given.push_back(key);
     const std::optional<Interaction> preset = preset_interaction(c, a, b);
     Interaction x = preset.value_or(Interaction{});
@@ -696,8 +758,7 @@ Case parse(const YamlNode& root, const std::string& file) {
   c.name = root.has("name") ? read_folder_name(root["name"])
                             : std::filesystem::path(file).stem().string();
   c.echo["name"] = c.name;
-  read_materials(root, c);
-  read_interactions(root, c);
+  read_interactions(root, c, read_materials(root, c));
   read_contact(root, c);
   if (const auto g = root.find("gravity")) c.world.gravity = g->vec3();
   c.echo["gravity"] = {{"value", vec_json(c.world.gravity)}, {"unit", "m/s^2"}};

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "dem/material_presets.hpp"
+#include "io/calibrated_material.hpp"
 #include "io/output_folder.hpp"
 #include "io/yaml_text.hpp"
 
@@ -68,9 +69,17 @@ void read_measure(const YamlNode& m, SurfaceMeasure& s) {
 TesterGrains read_tester_grains(const YamlNode& root, const std::string& default_material) {
   TesterGrains g;
   g.material = default_material;
+  std::optional<CalibratedMaterial> calibrated;
   if (const auto m = root.find("material")) {
-    g.material = m->text();
-    m->check(find_bulk_material_preset(g.material).has_value(), "must be coal, soybean or corn");
+    if (m->is_map()) {
+      m->allow_only({"file"});
+      calibrated = read_calibrated_material((*m)["file"]);
+      g.material = calibrated->bulk;
+    } else {
+      g.material = m->text();
+      m->check(find_bulk_material_preset(g.material).has_value(),
+               "must be coal, soybean, corn or {file: a calibrated material.yaml}");
+    }
   }
   const BulkMaterialPreset preset = bulk_material_preset(g.material);
   g.sphere_radius = 0.5 * preset.length;
@@ -87,6 +96,10 @@ TesterGrains read_tester_grains(const YamlNode& root, const std::string& default
   g.coefficients = {
       preset.particle_particle.sliding_friction, preset.particle_particle.rolling_friction,
       preset.particle_geometry.sliding_friction, preset.particle_geometry.rolling_friction};
+  if (calibrated) {
+    g.coefficients = calibrated->friction;
+    g.material_file = calibrated->path;
+  }
   if (const auto c = root.find("coefficients")) read_coefficients(*c, g.coefficients);
   return g;
 }

@@ -38,6 +38,7 @@ struct TesterGrains {
   std::string clump;                  ///< clump preset of the grains ("" = spheres)
   double sphere_radius = 0.0;         ///< m (spheres); default half the preset's length
   FrictionCoefficients coefficients;  ///< μs,pp, μr,pp, μs,pg, μr,pg; default Table 3's
+  std::string material_file;          ///< the calibrated material file read ("" = a preset)
 
   /// Volume of one grain [m³].
   double volume() const;
@@ -56,7 +57,9 @@ struct TesterGrains {
   YAML::Node interaction(const std::string& other, double sliding, double rolling) const;
 };
 
-/// Reads the grains of a tester file. Throws InputError naming the file, line, key and value.
+/// Reads the grains of a tester file: `material` is a bulk preset (its Table 3 coefficients) or
+/// `{file: material.yaml}`, a calibrated material file (its preset and four coefficients);
+/// `coefficients` overrides either. Throws InputError naming the file, line, key and value.
 TesterGrains read_tester_grains(const YamlNode& root, const std::string& default_material);
 
 /// Every parameter of the disc tester, with the defaults of docs/calibration.md. Lengths in m.

@@ -7,6 +7,7 @@
 #include <cstdlib>
 
 #include "dem/material_presets.hpp"
+#include "io/calibrated_material.hpp"
 
 namespace chutewear {
 
@@ -24,18 +25,29 @@ bool is_plain_name(const std::string& s) {
 }
 
 void read_custom_material(const YamlNode& m, TransferChuteParams& p) {
-  m.allow_only({"name", "preset", "density", "shear_modulus", "poisson_ratio", "restitution",
-                "sliding_friction", "rolling_friction", "wall_sliding_friction",
+  m.allow_only({"name", "preset", "file", "density", "shear_modulus", "poisson_ratio",
+                "restitution", "sliding_friction", "rolling_friction", "wall_sliding_friction",
                 "wall_rolling_friction", "archard_coefficient"});
+  if (m.has("preset") && m.has("file")) m.fail("give preset or file, not both");
   CustomMaterial& c = p.custom_material;
-  c.name = m["name"].text();
-  m["name"].check(
-      is_plain_name(c.name) && !is_bulk_preset(c.name) && c.name != "steel" && c.name != "belt",
-      "must be a plain name (letters, digits, - _ .) other than a preset's");
-  const bool from_preset = m.has("preset");
-  if (from_preset) {
+  // A calibrated material file (docs/calibration.md) gives the preset and its calibrated values.
+  std::optional<CalibratedMaterial> calibrated;
+  if (const auto f = m.find("file")) {
+    calibrated = read_calibrated_material(*f);
+    c.preset = calibrated->bulk;
+    c.file = calibrated->path;
+  }
+  c.name = m.has("name") || !calibrated ? m["name"].text() : c.preset + "-calibrated";
+  if (m.has("name"))
+    m["name"].check(
+        is_plain_name(c.name) && !is_bulk_preset(c.name) && c.name != "steel" && c.name != "belt",
+        "must be a plain name (letters, digits, - _ .) other than a preset's");
+  const bool from_preset = m.has("preset") || calibrated;
+  if (m.has("preset")) {
     c.preset = m["preset"].text();
     m["preset"].check(is_bulk_preset(c.preset), "must be coal, soybean or corn");
+  }
+  if (from_preset) {
     const BulkMaterialPreset b = bulk_material_preset(c.preset);
     c.density = b.material.density;
     c.poisson_ratio = b.material.poisson_ratio;
@@ -46,6 +58,13 @@ void read_custom_material(const YamlNode& m, TransferChuteParams& p) {
     c.wall_sliding_friction = b.particle_geometry.sliding_friction;
     c.wall_rolling_friction = b.particle_geometry.rolling_friction;
     c.archard_coefficient = b.wear_coefficient;
+  }
+  if (calibrated) {
+    c.sliding_friction = calibrated->friction.mu_s_pp;
+    c.rolling_friction = calibrated->friction.mu_r_pp;
+    c.wall_sliding_friction = calibrated->friction.mu_s_pg;
+    c.wall_rolling_friction = calibrated->friction.mu_r_pg;
+    if (calibrated->archard) c.archard_coefficient = *calibrated->archard;
   }
   auto value = [&](const char* key, double& v, auto read) {
     if (const auto n = m.find(key)) {
@@ -108,7 +127,9 @@ TransferChuteParams read_transfer_chute_params(const YamlNode& root) {
       read_custom_material(*m, p);
     } else {
       p.material = m->text();
-      m->check(is_bulk_preset(p.material), "must be coal, soybean, corn or a custom material map");
+      m->check(is_bulk_preset(p.material),
+               "must be coal, soybean, corn or a custom material map ({file: material.yaml} for "
+               "a calibrated one)");
       p.clump = p.material;
     }
   }

@@ -17,10 +17,12 @@ enum class FeedInlet {
   hopper,    ///< a feed hopper over the belt's tail; the belt accelerates the lumps
 };
 
-/// A custom bulk material: a preset with overrides, or all values given.
+/// A custom bulk material: a preset or a calibrated material file with overrides, or all values
+/// given.
 struct CustomMaterial {
   std::string name;
   std::string preset;  ///< "" when every value is given
+  std::string file;    ///< the calibrated material file read ("" = none)
   double density = 0.0, shear_modulus = 0.0, poisson_ratio = 0.0;
   double restitution = 0.0, sliding_friction = 0.0, rolling_friction = 0.0;
   double wall_sliding_friction = 0.0, wall_rolling_friction = 0.0;

@@ -469,6 +469,9 @@ std::string expand_scenario(const YamlNode& root) {
                   : "")
           << ").\nWear is fitted from chute.steady_from = " << yaml_number(g.steady_from)
           << " s; the stream arrives at about " << yaml_number(g.arrival) << " s.";
+  if (p.custom && !p.custom_material.file.empty())
+    comment << "\nMaterial " << p.material << ": the calibrated material file "
+            << p.custom_material.file << ".";
 
   YAML::Node doc;
   doc["name"] = p.name;

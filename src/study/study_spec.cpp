@@ -63,6 +63,36 @@ std::vector<std::string> read_values(const YamlNode& node) {
   return values;
 }
 
+// A file name of a case made absolute from `folder` (a case names files relative to itself;
+// the study's case files live in the study folder).
+std::string absolute_from(const fs::path& folder, const std::string& name) {
+  const fs::path p = name;
+  return p.is_relative() ? fs::absolute(folder / p).lexically_normal().string() : name;
+}
+
+// Every scalar under a key `file` in the tree (a mesh, a particle CSV, a clump template, a
+// calibrated material) made absolute from `folder`.
+void resolve_file_keys(YAML::Node node, const fs::path& folder) {
+  if (node.IsSequence())
+    for (YAML::Node item : node) resolve_file_keys(item, folder);
+  if (!node.IsMap()) return;
+  for (auto kv : node) {
+    if (kv.first.as<std::string>() == "file" && kv.second.IsScalar())
+      kv.second = absolute_from(folder, kv.second.as<std::string>());
+    else
+      resolve_file_keys(kv.second, folder);
+  }
+}
+
+// A value of the study's `set` or `vary` for `key`, with the files it names (the value of a key
+// `file`, or `file` keys inside it) relative to the study file's folder.
+YAML::Node study_value(const std::string& key, YAML::Node value, const fs::path& folder) {
+  if (split_key(key).back() == "file" && value.IsScalar())
+    return YAML::Node(absolute_from(folder, value.as<std::string>()));
+  resolve_file_keys(value, folder);
+  return value;
+}
+
 // Sets base[key] (a dot path) to `value`, creating maps on the way.
 void set_key(YAML::Node base, const std::vector<std::string>& path, const YAML::Node& value,
              const YamlNode& where) {
@@ -107,6 +137,8 @@ Study read_study(const std::string& path) {
   const YAML::Node base_yaml = parse_yaml(read_text_file(s.base), s.base);
   if (!base_yaml.IsMap())
     base.fail("the base case " + s.base + " is not a YAML mapping of keys (materials, walls, ...)");
+  resolve_file_keys(base_yaml, fs::path(s.base).parent_path());
+  const fs::path study_folder = fs::path(path).parent_path();
 
   const YamlNode vary = root["vary"];
   vary.check(vary.is_map(), "must map case keys to their values");
@@ -137,13 +169,14 @@ Study read_study(const std::string& path) {
     YAML::Node doc = YAML::Clone(base_yaml);
     if (const auto fixed = root.find("set"))
       for (const auto& [key, node] : fixed->entries())
-        set_key(doc, split_key(key), parse_yaml(node.flow_text(), s.file), node);
+        set_key(doc, split_key(key),
+                study_value(key, parse_yaml(node.flow_text(), s.file), study_folder), node);
     StudyCase sc;
     for (std::size_t k = 0; k < s.parameters.size(); ++k) {
       const StudyParameter& p = s.parameters[k];
       const std::string& v = p.values[index[k]];
       // A scalar node: the value's text cannot turn into keys or a list (`"a: b"` stays text).
-      set_key(doc, split_key(p.key), YAML::Node(v), vary);
+      set_key(doc, split_key(p.key), study_value(p.key, YAML::Node(v), study_folder), vary);
       sc.values.push_back(v);
       sc.name += (k ? "_" : "") + p.label + "-" + name_text(v);
     }

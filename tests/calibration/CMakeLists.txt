@@ -8,4 +8,5 @@ chutewear_add_test_exe(calibration_tests
   test_latin_hypercube.cpp
   test_search.cpp
   test_config.cpp
-  test_wear.cpp)
+  test_wear.cpp
+  test_calibrated_material.cpp)

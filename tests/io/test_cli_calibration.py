@@ -43,7 +43,9 @@ def shortened_wear(text):
     return text
 
 
-class CalibrationCli(unittest.TestCase):
+class CalibrationFiles(unittest.TestCase):
+    """A temporary folder with the bundled disc tester's text and its measured profile."""
+
     def setUp(self):
         self.tmp = tempfile.TemporaryDirectory()
         self.d = self.tmp.name
@@ -57,10 +59,13 @@ class CalibrationCli(unittest.TestCase):
 
     def write(self, name, text):
         path = os.path.join(self.d, name)
+        os.makedirs(os.path.dirname(path), exist_ok=True)
         with open(path, "w") as f:
             f.write(text)
         return path
 
+
+class CalibrationCli(CalibrationFiles):
     def expect_bad(self, args, *fragments):
         out = os.path.join(self.d, "out")
         r = run(*args, "--out", out)
@@ -146,6 +151,75 @@ class CalibrationCli(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         with open(os.path.join(out, "run", "summary.json")) as f:
             self.assertEqual(json.load(f)["threads"], 1)
+
+
+# The chain's chute: the transfer chute's default rig, fed lightly, for 0.05 s — long enough to
+# read the case it ran (summary.json inputs), not to measure wear.
+TINY_CHUTE = """scenario: transfer_chute
+material: {file: wear/material.yaml}
+feed: {mass_flow_rate: 0.5}
+coarse_graining: {factor: 2}
+coupling: {mode: none}
+chute: {steady_from: 0.01}
+end_time: 0.05
+"""
+
+
+class LabToChute(CalibrationFiles):
+    """The paper's chain (docs/calibration.md, "From the lab to the chute"): the disc
+    calibration's material file starts the wear calibration, whose file feeds the chute."""
+
+    def test_disc_then_wear_then_chute(self):
+        disc_out, wear_out = os.path.join(self.d, "disc"), os.path.join(self.d, "wear")
+        cfg = self.write("disc.yaml", shortened_disc(self.disc))
+        r = run("calibrate", "disc", cfg, "--out", disc_out, "--quiet", timeout=600)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(WEAR) as f:
+            wear = shortened_wear(f.read())
+        wear, n = re.subn(r"material: soybean\n", "material: {file: disc/material.yaml}\n", wear)
+        self.assertEqual(n, 1)
+        wear, n = re.subn(r"coefficients: .*\n", "", wear)   # the file's coefficients, not these
+        self.assertEqual(n, 1)
+        r = run("calibrate", "wear", self.write("wear.yaml", wear), "--measured-rate",
+                "4.317e-5mm/h", "--out", wear_out, "--quiet", timeout=600)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        chute_out = os.path.join(self.d, "chute")
+        r = run("run", self.write("chute.yaml", TINY_CHUTE), "--out", chute_out, "--quiet",
+                "--threads", "1", timeout=600)
+        self.assertEqual(r.returncode, 0, r.stderr)
+
+        with open(os.path.join(disc_out, "calibration.json")) as f:
+            disc = json.load(f)
+        with open(os.path.join(wear_out, "calibration.json")) as f:
+            wear = json.load(f)
+        with open(os.path.join(chute_out, "summary.json")) as f:
+            chute = json.load(f)
+        best, w = disc["best"], wear["archard_coefficient_1_Pa"]
+        # The material file keeps 6 significant digits: relative 5e-6 at most.
+        for k in ("mu_s_pp", "mu_r_pp", "mu_s_pg", "mu_r_pg"):
+            self.assertAlmostEqual(wear["friction"][k] / best[k], 1.0, delta=5e-6, msg=k)
+        self.assertEqual(wear["material_file"], os.path.join(self.d, "disc", "material.yaml"))
+        self.assertNotEqual(best["mu_s_pg"], 0.34)   # searched: not the preset's value
+        pairs = {tuple(x["materials"]): x for x in chute["inputs"]["interactions"]}
+        bulk = "soybean-calibrated"
+        pp, steel, belt = pairs[(bulk, bulk)], pairs[(bulk, "steel")], pairs[(bulk, "belt")]
+        for got, want in ((pp["sliding_friction"], best["mu_s_pp"]),
+                          (pp["rolling_friction"], best["mu_r_pp"]),
+                          (steel["sliding_friction"], best["mu_s_pg"]),
+                          (steel["rolling_friction"], best["mu_r_pg"]),
+                          (belt["sliding_friction"], best["mu_s_pg"]),
+                          (steel["archard_coefficient"]["value"], w)):
+            self.assertAlmostEqual(got / want, 1.0, delta=5e-6)
+
+    def test_a_bad_material_file_is_refused_naming_the_case(self):
+        self.write("wear/material.yaml", "materials: [{preset: soybean}]\n")
+        out = os.path.join(self.d, "chute")
+        r = run("run", self.write("chute.yaml", TINY_CHUTE), "--out", out)
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("chute.yaml:2: material.file: the material file wear/material.yaml is "
+                      "refused", r.stderr)
+        self.assertIn("must list a bulk preset, steel and belt", r.stderr)
+        self.assertFalse(os.path.exists(out))
 
 
 if __name__ == "__main__":

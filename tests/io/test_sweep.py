@@ -3,6 +3,7 @@
 resumes after being killed, gives the same table over 2 MPI ranks, and refuses bad studies
 before writing anything (docs/studies.md)."""
 import csv
+import json
 import os
 import shutil
 import signal
@@ -99,6 +100,69 @@ class Sweep(unittest.TestCase):
             self.assertIn("rank 0:", r.stderr)
             self.assertIn("rank 1:", r.stderr)   # both ranks took cases
             self.assertEqual(table(ranks), table(serial))
+
+
+def calibrated(mu_s_pp):
+    """A material file as `chutewear calibrate` writes it, with a given μs,pp."""
+    return ("materials:\n  - {preset: coal}\n  - {preset: steel}\n  - {preset: belt}\n"
+            "interactions:\n"
+            f"  - {{materials: [coal, coal], sliding_friction: {mu_s_pp}, rolling_friction: 0.01}}\n"
+            "  - {materials: [coal, steel], sliding_friction: 0.5, rolling_friction: 0.02, "
+            "archard_coefficient: 9e-15}\n"
+            "  - {materials: [coal, belt], sliding_friction: 0.5, rolling_friction: 0.02}\n")
+
+
+def write_files(d, files):
+    for name, text in files.items():
+        os.makedirs(os.path.join(d, os.path.dirname(name)), exist_ok=True)
+        with open(os.path.join(d, name), "w") as f:
+            f.write(text)
+
+
+# A transfer chute for 0.05 s: the case it ran is in summary.json.
+CHUTE_BASE = """scenario: transfer_chute
+material: {file: ../materials/a.yaml}
+particle: {radius: 0.006}
+feed: {mass_flow_rate: 0.5}
+coupling: {mode: none}
+chute: {steady_from: 0.01}
+end_time: 0.05
+"""
+
+
+class CalibratedMaterials(unittest.TestCase):
+    """A study varies over calibrated material files, named relative to the study file; a base
+    case's own relative file names are resolved from the base's folder."""
+
+    def test_a_study_varies_over_material_files(self):
+        with tempfile.TemporaryDirectory() as d:
+            write_files(d, {"materials/a.yaml": calibrated(0.45), "materials/b.yaml":
+                            calibrated(0.6), "base/chute.yaml": CHUTE_BASE})
+            study = write_study(d, "study: materials\nbase: base/chute.yaml\nvary:\n"
+                                   "  material.file: [materials/a.yaml, materials/b.yaml]\n"
+                                   "run: {threads_per_case: 1, parallel_cases: 2}\n")
+            out = os.path.join(d, "study")
+            r = run("sweep", study, "--out", out, "--quiet", timeout=600)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            rows = table(out)
+            self.assertEqual([row["name"] for row in rows],
+                             ["file-materialsxa.yaml", "file-materialsxb.yaml"])
+            for row, mu in zip(rows, (0.45, 0.6)):
+                with open(os.path.join(out, row["name"], "out", "summary.json")) as f:
+                    inputs = json.load(f)["inputs"]
+                pp = [x for x in inputs["interactions"] if x["materials"][0] == x["materials"][1]]
+                self.assertEqual(pp[0]["sliding_friction"], mu)
+
+    def test_the_base_case_files_resolve_from_the_base_folder(self):
+        """The first case validates only if its material file is found; the second is refused
+        (end_time beyond 600 s), so the sweep stops before running anything."""
+        with tempfile.TemporaryDirectory() as d:
+            write_files(d, {"materials/a.yaml": calibrated(0.45), "base/chute.yaml": CHUTE_BASE})
+            study = write_study(d, "study: base-files\nbase: base/chute.yaml\n"
+                                   "vary: {end_time: [0.05, 1000]}\n")
+            r = run("sweep", study, "--out", os.path.join(d, "study"))
+            self.assertEqual(r.returncode, 2, r.stderr)
+            self.assertIn("case end_time-1000 is not valid", r.stderr)
 
 
 class BadStudies(unittest.TestCase):
