@@ -119,6 +119,8 @@ ChuteFem::ChuteFem(const TriangleMesh& mesh, const ChuteFemSpec& spec, const std
   length_ = x1 - x0;
   width_ = y1 - y0;
   thickness_ = spec.plate_thickness + spec.liner_thickness;
+  plate_thickness_ = spec.plate_thickness;
+  liner_thickness_ = spec.liner_thickness;
   // Elements (docs/coupling.md): on a DEM mesh that is a full, evenly spaced grid, its cells
   // each split into k × k, k the least that gives the default mesh's count across the width
   // (fem::kElementsAcrossShortestSide; length_ ≥ width_), so every DEM vertex stays an FEM
@@ -158,8 +160,9 @@ ChuteFem::ChuteFem(const TriangleMesh& mesh, const ChuteFemSpec& spec, const std
   nz_ = spec.elements_through * static_cast<int>(plate.layers.size());
   fem_mesh_ = fem::generate_plate_mesh(plate);
   top_faces_ = fem_mesh_.face_sets.at("top");
+  for (const Eigen::Vector3d& x : fem_mesh_.nodes) rest_z_.push_back(x.z());
 
-  fem::Constraints supports;
+  fem::Constraints& supports = supports_;
   const char* sides_all[] = {"x_min", "x_max", "y_min", "y_max"};
   const char* sides_ends[] = {"x_min", "x_max"};
   switch (spec.support) {
@@ -189,6 +192,7 @@ ChuteFem::ChuteFem(const TriangleMesh& mesh, const ChuteFemSpec& spec, const std
     throw InputError(msg.str());
   }
 
+  mesh_triangles_.assign(mesh.triangles().begin(), mesh.triangles().end());
   for (std::size_t t = 0; t < mesh.num_triangles(); ++t) {
     const auto c = mesh.corners(TriangleId(static_cast<std::uint32_t>(t)));
     rest_triangles_.push_back({to_plate(c[0]), to_plate(c[1]), to_plate(c[2])});
@@ -197,6 +201,58 @@ ChuteFem::ChuteFem(const TriangleMesh& mesh, const ChuteFemSpec& spec, const std
     const Eigen::Vector3d q = to_plate(v);
     rest_vertices_.emplace_back(q.x(), q.y());
   }
+}
+
+void ChuteFem::set_worn_depth(std::span<const double> vertex_depth) {
+  if (liner_thickness_ <= 0.0 || vertex_depth.size() != rest_vertices_.size())
+    throw RunError("coupling: a worn depth per DEM vertex (" +
+                   std::to_string(rest_vertices_.size()) + ") and a liner are needed to thin it");
+  // The hex20 nodes lie on a lattice of half elements in the plane: depth per lattice column,
+  // from the first rest DEM triangle containing it (barycentric interpolation), 0 outside all.
+  const int cols_x = 2 * nx_ + 1, cols_y = 2 * ny_ + 1;
+  const double hx = length_ / (2 * nx_), hy = width_ / (2 * ny_);
+  std::vector<double> column(static_cast<std::size_t>(cols_x * cols_y), 0.0);
+  std::vector<char> found(column.size(), 0);
+  const double tol = 1e-9 * std::max(length_, width_);
+  const auto& tris = rest_triangles_;
+  std::size_t t = 0;
+  for (const Triangle& k : mesh_triangles_) {
+    const auto& c = tris[t++];
+    const double x0 = std::min({c[0].x(), c[1].x(), c[2].x()}) - tol;
+    const double x1 = std::max({c[0].x(), c[1].x(), c[2].x()}) + tol;
+    const double y0 = std::min({c[0].y(), c[1].y(), c[2].y()}) - tol;
+    const double y1 = std::max({c[0].y(), c[1].y(), c[2].y()}) + tol;
+    const double det = (c[1].x() - c[0].x()) * (c[2].y() - c[0].y()) -
+                       (c[2].x() - c[0].x()) * (c[1].y() - c[0].y());
+    for (int j = std::max(0, static_cast<int>(std::ceil(y0 / hy)));
+         j <= std::min(cols_y - 1, static_cast<int>(std::floor(y1 / hy))); ++j)
+      for (int i = std::max(0, static_cast<int>(std::ceil(x0 / hx)));
+           i <= std::min(cols_x - 1, static_cast<int>(std::floor(x1 / hx))); ++i) {
+        const std::size_t col = static_cast<std::size_t>(j * cols_x + i);
+        if (found[col]) continue;
+        const double x = i * hx - c[0].x(), y = j * hy - c[0].y();
+        const double l1 = (x * (c[2].y() - c[0].y()) - y * (c[2].x() - c[0].x())) / det;
+        const double l2 = (y * (c[1].x() - c[0].x()) - x * (c[1].y() - c[0].y())) / det;
+        const double l0 = 1.0 - l1 - l2, eps = -1e-9;
+        if (l0 < eps || l1 < eps || l2 < eps) continue;
+        column[col] = l0 * vertex_depth[k[0]] + l1 * vertex_depth[k[1]] + l2 * vertex_depth[k[2]];
+        found[col] = 1;
+      }
+  }
+  const double z_tol = 1e-9 * thickness_;
+  for (std::size_t n = 0; n < fem_mesh_.nodes.size(); ++n) {
+    if (rest_z_[n] <= plate_thickness_ + z_tol) continue;  // the backing plate does not wear
+    Eigen::Vector3d& x = fem_mesh_.nodes[n];
+    const auto i = static_cast<int>(std::lround(x.x() / hx)),
+               j = static_cast<int>(std::lround(x.y() / hy));
+    const double d = column[static_cast<std::size_t>(j * cols_x + i)];
+    if (d >= liner_thickness_)
+      throw RunError("coupling: the liner is worn through at plate point (" +
+                     std::to_string(x.x()) + ", " + std::to_string(x.y()) + ") m");
+    x.z() = plate_thickness_ + (rest_z_[n] - plate_thickness_) * (1.0 - d / liner_thickness_);
+  }
+  solver_.reset();
+  solver_.emplace(fem_mesh_, materials_, supports_);
 }
 
 Eigen::Vector3d ChuteFem::to_plate(const Vec3& p) const {

@@ -7,10 +7,12 @@
 
 #include <array>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "core/vec3.hpp"
+#include "fem/constraints.hpp"
 #include "fem/material.hpp"
 #include "fem/mesh.hpp"
 #include "fem/recovery.hpp"
@@ -65,6 +67,15 @@ class ChuteFem {
   /// Throws RunError when the count differs from the mesh's triangles.
   ChuteFemSolution solve(const std::vector<Vec3>& triangle_force);
 
+  /// Thins the liner under the worn DEM surface (docs/liner-life.md): `vertex_depth[v]` [m] is
+  /// how far DEM vertex v has worn in along the plate normal; the worn surface, linear over
+  /// each rest DEM triangle, gives the depth d at every FEM node column, and the liner's nodes
+  /// move to z = z_plate + (z_rest − z_plate)(1 − d / liner thickness), so each liner element
+  /// keeps its share of the remaining thickness. The stiffness is assembled and factorised
+  /// afresh (same pattern). Throws RunError without a liner, for a wrong count, or where a
+  /// depth reaches the liner thickness (worn through: no plate left to solve).
+  void set_worn_depth(std::span<const double> vertex_depth);
+
   const fem::Mesh& fem_mesh() const { return fem_mesh_; }
   /// The FEM mesh and fields in world coordinates (for fem_NNNNN.vtu next to the DEM frames).
   fem::Mesh world_mesh() const;
@@ -82,13 +93,17 @@ class ChuteFem {
 
   Vec3 origin_, e1_, e2_, e3_;  // plate frame in the world: origin = top corner (x, y) = (0, 0)
   double length_ = 0, width_ = 0, thickness_ = 0;
+  double plate_thickness_ = 0, liner_thickness_ = 0;
   int nx_ = 0, ny_ = 0, nz_ = 0;
   bool nodes_coincide_ = false;
   fem::Mesh fem_mesh_;
   std::vector<fem::FaceRef> top_faces_;
   std::vector<std::array<Eigen::Vector3d, 3>> rest_triangles_;  // DEM triangles, plate frame
+  std::vector<Triangle> mesh_triangles_;                        // DEM vertex indices
   std::vector<Eigen::Vector2d> rest_vertices_;                  // DEM vertices (x, y), plate frame
   std::vector<fem::ElasticMaterial> materials_;
+  fem::Constraints supports_;
+  std::vector<double> rest_z_;  // FEM node heights of the unworn plate
   std::optional<fem::StaticSolver> solver_;
 };
 

@@ -11,6 +11,7 @@ namespace chutewear {
 MeshWall::MeshWall(TriangleMesh mesh, MaterialId material, RigidMotion motion,
                    SurfaceMotion surface)
     : mesh_(std::move(mesh)), material_(material), motion_(motion), surface_(surface) {
+  reference_.assign(mesh_.vertices().begin(), mesh_.vertices().end());
   if (norm2(surface_.belt_velocity) > 0.0) {
     face_belt_velocity_.resize(mesh_.num_triangles());
     for (std::size_t t = 0; t < mesh_.num_triangles(); ++t)
@@ -42,7 +43,6 @@ void MeshWall::set_deformation(MeshDeformation deformation) {
       !(deformation.t1 > deformation.t0))
     throw RunError("mesh " + name() + ": a deformation needs one displacement per vertex (" +
                    std::to_string(nv) + ") and t1 > t0");
-  if (reference_.empty()) reference_.assign(mesh_.vertices().begin(), mesh_.vertices().end());
   deformation_travel_ = 0.0;
   for (std::size_t v = 0; v < nv; ++v)
     deformation_travel_ =
@@ -60,10 +60,24 @@ void MeshWall::deform_to(double t) {
        deformation_travel_ * std::abs(s - applied_fraction_) < kDeformationLag))
     return;
   applied_fraction_ = s;
-  std::vector<Vec3> x(reference_.size());
-  for (std::size_t v = 0; v < x.size(); ++v)
-    x[v] = reference_[v] + deformation_.from[v] + s * (deformation_.to[v] - deformation_.from[v]);
+  place_vertices(s);
+}
+
+void MeshWall::place_vertices(double s) {
+  std::vector<Vec3> x = reference_;
+  for (std::size_t v = 0; v < wear_.size(); ++v) x[v] += wear_[v];
+  if (!deformation_.from.empty())
+    for (std::size_t v = 0; v < x.size(); ++v)
+      x[v] += deformation_.from[v] + s * (deformation_.to[v] - deformation_.from[v]);
   mesh_.move_vertices(x);
+}
+
+void MeshWall::set_wear(std::vector<Vec3> offsets) {
+  if (offsets.size() != mesh_.num_vertices())
+    throw RunError("mesh " + name() + ": wear needs one offset per vertex (" +
+                   std::to_string(mesh_.num_vertices()) + ")");
+  wear_ = std::move(offsets);
+  place_vertices(applied_fraction_ < 0.0 ? 0.0 : applied_fraction_);
 }
 
 Vec3 MeshWall::deformation_velocity(TriangleId t, const Vec3& x, double time) const {

@@ -57,6 +57,12 @@ class MeshWall {
   void deform_to(double t);
   /// Largest distance between the vertices as placed and as the ramp puts them [m].
   static constexpr double kDeformationLag = 1e-7;
+  /// Moves the vertices permanently by `offsets` (body frame, one per vertex, from the mesh as
+  /// built; the worn surface of docs/liner-life.md): from now on vertex v sits at
+  /// rest[v] + offsets[v] + the deformation's displacement. The caller re-lists the solver's
+  /// mesh candidates (Solver::on_walls_deformed). Throws RunError when the size differs.
+  void set_wear(std::vector<Vec3> offsets);
+  const std::vector<Vec3>& wear() const { return wear_; }
   /// Velocity of the deforming surface at body point x of triangle t [m/s], body frame: the
   /// vertex rates interpolated linearly (zero outside the ramp or without a deformation).
   Vec3 deformation_velocity(TriangleId t, const Vec3& x, double time) const;
@@ -72,11 +78,13 @@ class MeshWall {
   std::vector<Vec3> face_belt_velocity_;  // per triangle, body frame; empty without a belt
   double axis_reach_ = 0.0;               // largest vertex distance from the rotation axis [m]
   double spin_reach_ = 0.0;               // largest vertex distance from the spin axis [m]
-  std::vector<Vec3> reference_;           // vertices without deformation (body frame)
+  std::vector<Vec3> reference_;           // vertices as built (body frame)
+  std::vector<Vec3> wear_;                // permanent vertex offsets by wear; empty: none
   MeshDeformation deformation_;
   double deformation_travel_ = 0.0;  // max |to − from| over the vertices [m]
   double applied_fraction_ = -1.0;   // ramp fraction the vertices were last placed at (< 0: none)
   double ramp_fraction(double t) const;
+  void place_vertices(double s);  // at reference + wear + deformation at ramp fraction s
 };
 
 }  // namespace chutewear

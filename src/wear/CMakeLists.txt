@@ -1,2 +1,2 @@
 # SPDX-License-Identifier: MIT
-target_sources(chutewear PRIVATE triangle_fields.cpp)
+target_sources(chutewear PRIVATE triangle_fields.cpp worn_surface.cpp)
