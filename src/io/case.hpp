@@ -54,6 +54,20 @@ struct ChuteDuty {
   double coarse_graining = 1.0;    ///< the lumps' scale factor s (reported only)
 };
 
+/// Wear-driven geometry evolution of the chute to wear-through (docs/liner-life.md): epochs of
+/// DEM, each followed by an accelerated geometry update of the worn liner and its FEM.
+struct WearEvolution {
+  /// Upper bound of the wear acceleration factor (operating seconds per simulated second);
+  /// 0: none, the step limit alone sets it.
+  double acceleration = 0.0;
+  /// The deepest vertex moves by at most this × particle_radius in one update.
+  double max_step_over_radius = 0.1;
+  double allowance = 0.0;        ///< m of depth at the deepest point that ends the life
+  double window = 0.0;           ///< s of DEM per epoch (whole coupling intervals)
+  double start = 0.0;            ///< s; the first epoch opens at the first interval end from here
+  double particle_radius = 0.0;  ///< m, of the step limit: the smallest contact sphere
+};
+
 struct ChuteSettings {
   std::string mesh;            ///< name of the chute mesh wall
   std::size_t mesh_index = 0;  ///< its index in world.meshes
@@ -68,6 +82,7 @@ struct ChuteSettings {
   /// 0: run to end_time (docs/coupling.md, "The answer").
   double steady_error = 0.0;
   ChuteDuty duty;  ///< how the chute is used, for the answer in the units of the trade
+  std::optional<WearEvolution> wear_evolution;  ///< run to wear-through (docs/liner-life.md)
 };
 
 /// A material taken from a preset, and which of the preset's wear coefficients its pairs with

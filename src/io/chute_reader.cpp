@@ -2,6 +2,7 @@
 #include "io/chute_reader.hpp"
 
 #include <algorithm>
+#include <limits>
 
 #include "core/error.hpp"
 #include "core/memory_budget.hpp"
@@ -52,11 +53,60 @@ void require_fem_memory(const YamlNode& node, const ChuteFemSpec& fem, const Mes
     node.fail(*short_of + "; give fewer chute.elements or a coarser mesh");
 }
 
+// The wear_evolution block (docs/liner-life.md), after the rest of the chute block and the
+// particles and factories: the liner, the coupling and the particle radius are known.
+WearEvolution read_wear_evolution(const YamlNode& node, const ChuteSettings& s, const Case& c) {
+  node.allow_only({"acceleration", "max_step_over_radius", "allowance", "window", "start"});
+  WearEvolution w;
+  if (s.fem.liner_thickness <= 0.0)
+    node.fail("needs a liner (chute.liner.thickness > 0): the liner is what wears through");
+  if (s.mode == CouplingMode::none)
+    node.fail(
+        "needs chute.coupling (mode one_way or two_way): the geometry is updated and the "
+        "FEM re-solved at coupling-interval ends");
+  if (s.steady_error > 0.0)
+    node.fail(
+        "cannot be combined with chute.steady_error: a wear-evolving run ends at "
+        "wear-through, not at a steady wear rate");
+  if (const auto a = node.find("acceleration")) w.acceleration = a->positive();
+  if (const auto m = node.find("max_step_over_radius")) {
+    w.max_step_over_radius = m->positive();
+    m->check(w.max_step_over_radius <= 1.0,
+             "must be in (0, 1]: one update moves no vertex "
+             "by more than a particle radius");
+  }
+  w.allowance = s.fem.liner_thickness;
+  if (const auto a = node.find("allowance")) {
+    w.allowance = a->positive();
+    a->check(w.allowance <= s.fem.liner_thickness,
+             "must be at most the liner thickness " + number_text(s.fem.liner_thickness) + " m");
+  }
+  w.window = 2.0 * s.interval;
+  if (const auto v = node.find("window")) {
+    w.window = v->positive();
+    v->check(w.window >= s.interval && w.window <= c.end_time,
+             "must be between the coupling interval " + number_text(s.interval) +
+                 " s and end_time " + number_text(c.end_time) + " s");
+  }
+  w.start = s.steady_from >= 0.0 ? s.steady_from : 0.0;
+  if (const auto v = node.find("start")) {
+    w.start = v->non_negative();
+    v->check(w.start < c.end_time, "must be before end_time");
+  }
+  double r = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < c.world.particles.size(); ++i)
+    r = std::min(r, c.world.particles.radius[i]);
+  for (std::size_t k = 0; k < c.factories.size(); ++k)
+    r = std::min(r, smallest_contact_radius(c, k));
+  w.particle_radius = r;
+  return w;
+}
+
 }  // namespace
 
 void read_chute(const YamlNode& node, Case& c) {
   node.allow_only({"mesh", "plate", "liner", "supports", "elements", "coupling", "steady_from",
-                   "steady_error", "duty"});
+                   "steady_error", "duty", "wear_evolution"});
   ChuteSettings s;
   const YamlNode mesh = node["mesh"];
   s.mesh = mesh.text();
@@ -135,6 +185,7 @@ void read_chute(const YamlNode& node, Case& c) {
       r->check(s.relaxation <= 1.0, "must be in (0, 1]");
     }
   }
+  if (const auto w = node.find("wear_evolution")) s.wear_evolution = read_wear_evolution(*w, s, c);
   static const char* kModes[] = {"none", "one_way", "two_way"};
   static const char* kSupports[] = {"clamped_edges", "simply_supported_edges", "clamped_ends"};
   c.echo["chute"] = {{"mesh", s.mesh},
@@ -153,6 +204,15 @@ void read_chute(const YamlNode& node, Case& c) {
                        {"tolerance", s.tolerance},
                        {"max_iterations", s.max_iterations},
                        {"relaxation", s.relaxation}}}};
+  if (const auto& w = s.wear_evolution)
+    c.echo["chute"]["wear_evolution"] = {
+        {"acceleration", w->acceleration > 0.0 ? nlohmann::json(w->acceleration) : "unbounded"},
+        {"max_step_over_radius", w->max_step_over_radius},
+        {"max_step", with_unit(w->max_step_over_radius * w->particle_radius, "m")},
+        {"particle_radius", with_unit(w->particle_radius, "m")},
+        {"allowance", with_unit(w->allowance, "m")},
+        {"window", with_unit(w->window, "s")},
+        {"start", with_unit(w->start, "s")}};
   c.chute = std::move(s);
 }
 

@@ -18,6 +18,7 @@
 #include "io/run_outputs.hpp"
 #include "run/chute_answer.hpp"
 #include "run/chute_coupling.hpp"
+#include "run/liner_life.hpp"
 #include "run/particle_sources.hpp"
 
 namespace chutewear {
@@ -64,6 +65,10 @@ std::size_t particles_touching_meshes(const World& world) {
 
 // Reads the checkpoint of `dir` after checking it belongs to this case.
 Checkpoint load_for_resume(const std::string& dir, Case& c, double dt) {
+  if (c.chute && c.chute->wear_evolution)
+    throw InputError(c.file +
+                     ": chute.wear_evolution: a wear-evolving run cannot be resumed yet "
+                     "(its checkpoint does not hold the worn surface); run it afresh");
   Checkpoint ck = read_checkpoint(checkpoint_path(dir));
   if (ck.case_fingerprint != c.fingerprint)
     throw InputError(checkpoint_path(dir) + ": written for a different version of " + c.file +
@@ -175,6 +180,9 @@ nlohmann::json run_in_folder(Case& c, const RunOptions& options, Diagnostics& di
   const bool coupled = c.chute && c.chute->mode != CouplingMode::none;
   if (coupling)
     coupling->open_outputs(resumed ? resumed->coupling : CouplingState{}, resumed.has_value());
+  // A wear-evolving chute (docs/liner-life.md): epochs close at accepted interval ends.
+  std::optional<LinerLife> life;
+  if (c.chute && c.chute->wear_evolution) life.emplace(c, options.out_dir);
   std::optional<Checkpoint> snapshot;
   const std::uint64_t first_step = run.solver->step_count();
   if (!resumed) {
@@ -214,7 +222,7 @@ nlohmann::json run_in_folder(Case& c, const RunOptions& options, Diagnostics& di
   // A chute with a steady_error stops once its wear rate is steady: checked on a fixed grid of
   // times from steady_from + kMinSteadyWindow (the same checks after a resume), at the end of
   // an accepted coupling interval or after a timeseries row.
-  bool stopped_steady = false;
+  bool stopped_steady = false, stopped_worn_through = false;
   const bool stop_when_steady = c.chute && c.chute->steady_error > 0.0;
   const double first_steady_check = stop_when_steady ? wear_fit_start(c) + kMinSteadyWindow : 0.0;
   std::uint64_t steady_checks = 0;
@@ -278,9 +286,14 @@ nlohmann::json run_in_folder(Case& c, const RunOptions& options, Diagnostics& di
         phases.charge(phases.restore);
         continue;
       }
+      const bool worn_through = life && life->after_interval(solver, c.world, *coupling, diag);
       coupling->begin_interval(solver);
       take_snapshot();
       coupling->start_pass(solver, c.world);
+      if (worn_through) {
+        stopped_worn_through = true;
+        break;
+      }
       if (steady_now(solver.time())) {
         stopped_steady = true;
         break;
@@ -332,9 +345,10 @@ nlohmann::json run_in_folder(Case& c, const RunOptions& options, Diagnostics& di
 
   nlohmann::json summary = {
       {"status", interrupted ? "interrupted" : "completed"},
-      {"stopped", interrupted      ? "interrupted"
-                  : stopped_steady ? "steady wear rate"
-                                   : "end_time"},
+      {"stopped", interrupted            ? "interrupted"
+                  : stopped_steady       ? "steady wear rate"
+                  : stopped_worn_through ? "worn through"
+                                         : "end_time"},
       {"case_file", c.file},
       {"inputs", c.echo},
       {"time_step", with_unit(dt, "s")},
@@ -364,6 +378,7 @@ nlohmann::json run_in_folder(Case& c, const RunOptions& options, Diagnostics& di
     summary["chute"] =
         chute_answer(c, solver, options.out_dir, coupling->state(), stopped_steady, diag);
     summary["coupling"] = coupling->summary();
+    if (life) summary["chute"]["wear_evolution"] = life->summary(c, diag);
   }
   summary["warnings"] = diag.warnings();
   out.write_summary(summary);

@@ -137,6 +137,8 @@ bool ChuteCoupling::end_pass(const Solver& solver, Diagnostics& diag, bool last)
   ++state_.interval;
   state_.max_displacement = std::max(state_.max_displacement, s.extremes.displacement.value);
   state_.max_von_mises = std::max(state_.max_von_mises, s.extremes.von_mises.value);
+  last_displacement_ = s.extremes.displacement.value;
+  last_von_mises_ = s.extremes.von_mises.value;
   std::ostringstream row;  // one write, flushed: a killed run leaves whole rows only
   row << std::setprecision(10) << state_.interval << ',' << solver.step_count() << ','
       << state_.ramp_t0 << ',' << solver.time() << ',' << state_.iteration << ','
@@ -160,6 +162,11 @@ void ChuteCoupling::solve_run_average(const Solver& solver) {
   state_.max_displacement = s.extremes.displacement.value;
   state_.max_von_mises = s.extremes.von_mises.value;
   write_fem_frame(solver.time(), s);
+}
+
+void ChuteCoupling::thin_liner(std::span<const double> vertex_depth) {
+  fem_.set_worn_depth(vertex_depth);
+  world_mesh_ = fem_.world_mesh();
 }
 
 void ChuteCoupling::write_fem_frame(double time, const ChuteFemSolution& s) {

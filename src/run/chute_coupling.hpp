@@ -7,6 +7,7 @@
 
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,13 @@ class ChuteCoupling {
   /// loads, written as fem_00000.vtu.
   void solve_run_average(const Solver& solver);
 
+  /// Thins the FEM liner under the worn chute surface and refactorises (ChuteFem::set_worn_depth);
+  /// the FEM frames show the thinned plate from now on.
+  void thin_liner(std::span<const double> vertex_depth);
+  /// Max |u| [m] and max von Mises [Pa] of the latest accepted interval (0 before the first).
+  double last_displacement() const { return last_displacement_; }
+  double last_von_mises() const { return last_von_mises_; }
+
   /// The "coupling" block of summary.json.
   nlohmann::json summary() const;
   /// Flushes coupling.csv.
@@ -75,6 +83,7 @@ class ChuteCoupling {
   std::vector<Vec3> pending_guess_;  // the next pass's displacement after a rejection
   std::vector<Vec3> last_solution_;  // the latest accepted FEM displacement (predictor)
   double last_change_ = 0.0;         // max |u_FEM − u_guess| of the latest pass [m]
+  double last_displacement_ = 0.0, last_von_mises_ = 0.0;  // of the latest accepted interval
   PvdSeries fem_pvd_;
   std::ofstream csv_;
 };

@@ -7,4 +7,5 @@ chutewear_add_test_exe(coupling_tests
   test_chute_fem.cpp
   test_coupled_run.cpp
   test_worn_surface.cpp
-  test_liner_thinning.cpp)
+  test_liner_thinning.cpp
+  test_liner_life.cpp)

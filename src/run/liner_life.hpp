@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: MIT
+// The liner's life, simulated (docs/liner-life.md): a run of epochs, each a window of DEM whose
+// per-triangle Archard depth, multiplied by an acceleration factor, wears the chute mesh in
+// along the plate normal (volume-conserving, wear/worn_surface.hpp) and thins the FEM liner
+// under it, until the deepest point reaches the allowance.
+#pragma once
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/diagnostics.hpp"
+#include "dem/solver.hpp"
+#include "geometry/triangle_mesh.hpp"
+#include "io/case.hpp"
+#include "io/vtk_writer.hpp"
+#include "run/chute_coupling.hpp"
+
+namespace chutewear {
+
+/// Drives the wear epochs of a case with chute.wear_evolution. Call after_interval at the end
+/// of every accepted coupling interval.
+class LinerLife {
+ public:
+  /// Keeps the chute mesh as built (the rest surface, which must be unworn and undeformed) and
+  /// opens liner_life.csv and liner.pvd in `out_dir`.
+  LinerLife(const Case& c, const std::string& out_dir);
+
+  /// At the end of an accepted coupling interval at the solver's time: opens the first epoch
+  /// once the time reaches `start`; closes an epoch whose window has passed: the factor
+  /// a = min(acceleration, max step / deepest vertex increment, what brings the deepest point
+  /// to the allowance), worn depth h_t += a ΔQ_t / A_t, operating time += a · window; moves the
+  /// chute mesh (re-listing the solver's candidates) and thins the FEM liner. Returns true at
+  /// wear-through.
+  bool after_interval(Solver& solver, World& world, ChuteCoupling& coupling, Diagnostics& diag);
+
+  /// The "wear_evolution" block of summary.json's chute; warns when the run ended before
+  /// wear-through.
+  nlohmann::json summary(const Case& c, Diagnostics& diag) const;
+
+ private:
+  void write_frame(const std::vector<double>& vertex_depth);
+
+  const WearEvolution& settings_;
+  std::size_t mesh_index_;
+  double hours_per_year_;
+  std::string out_dir_;
+  TriangleMesh rest_;
+  Vec3 normal_;  // the plate's unit normal, towards the bulk
+  bool open_ = false, worn_through_ = false;
+  std::uint64_t epochs_ = 0;
+  double epoch_start_ = 0.0;             // s, simulated
+  std::vector<double> volume_at_start_;  // Archard volume per triangle at the epoch start [m³]
+  std::vector<double> depth_;            // accelerated worn depth per triangle [m]
+  double operating_ = 0.0;               // operating seconds stood for so far
+  double initial_rate_ = 0.0;            // deepest triangle's depth rate of the first epoch [m/s]
+  double min_factor_ = 0.0, max_factor_ = 0.0;
+  std::uint32_t deepest_ = 0;  // triangle of the deepest point
+  PvdSeries pvd_;
+  std::ofstream csv_;
+};
+
+}  // namespace chutewear

@@ -1,0 +1,170 @@
+// SPDX-License-Identifier: MIT
+// The liner's life through run_case (docs/liner-life.md). A flow that does not change: two
+// beads rest, frictionless, on the two triangles of a 0.1 m square chute whose surface slides
+// under them as a belt at v = 0.5 m/s. Each triangle then wears at the Archard rate W p v
+// (p = m g / A_t), the same on both, so every update lowers the whole chute by the same depth,
+// the beads follow it down and the flow stays what it was: the life must be the linear answer
+// allowance / (W p v), the depth linear in the operating hours, and the naive estimate equal
+// to it. Bad wear_evolution input is refused naming file, key and value.
+#include <gtest/gtest.h>
+#include <unistd.h>  // getpid: a unique output folder per process
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+#include "io/case.hpp"
+#include "record.hpp"
+#include "run/case_runner.hpp"
+
+namespace chutewear {
+namespace {
+
+// Beads of radius 5 mm, 2500 kg/m³ (m = 1.309 g), 0.1 mm above the plate at the centroids of
+// its two triangles (make_plate splits the cell along (0,0)–(L,L): centroids (L/3, 2L/3) and
+// (2L/3, L/3)). Restitution 0.1: after each 0.5 mm drop of the worn surface the beads settle
+// within ~15 ms of the 0.1 s epoch. Fn is clamped ≥ 0, so Σ|Fn| dt is the momentum balance
+// m g T + m Δv_z exactly.
+constexpr const char* kCase = R"(name: slide
+materials:
+  - {name: bead, density: 2500, shear_modulus: 1.0e7, poisson_ratio: 0.25}
+  - {name: steel, density: 7800, shear_modulus: 1.0e7, poisson_ratio: 0.3}
+contact: {clamp_normal_force: true}
+interactions:
+  - {materials: [bead, bead], restitution: 0.1, sliding_friction: 0.0, rolling_friction: 0.0}
+  - {materials: [bead, steel], restitution: 0.1, sliding_friction: 0.0, rolling_friction: 0.0,
+     archard_coefficient: 1.0e-12}
+time_step: {rayleigh_fraction: 0.15}
+end_time: @END@
+particles:
+  - {position: [0.0333333, 0.0666667, 0.0051], radius: 0.005, material: bead}
+  - {position: [0.0666667, 0.0333333, 0.0051], radius: 0.005, material: bead}
+walls:
+  - {kind: plate, name: chute, material: steel, length: 0.1, width: 0.1, triangle_size: 0.1,
+     surface_velocity: [0.5, 0, 0]}
+outputs: {every: 0.1}
+chute:
+  mesh: chute
+  plate: {thickness: 0.004}
+  liner: {thickness: 0.004}
+  elements: {along: 4, across: 4}
+  coupling: {mode: one_way, interval: 0.05}
+  wear_evolution: {@EVOLUTION@}
+)";
+
+constexpr double kMass = 2500.0 * 4.0 / 3.0 * 3.14159265358979323846 * 0.005 * 0.005 * 0.005;
+constexpr double kW = 1.0e-12, kSpeed = 0.5, kTriangleArea = 0.005, kAllowance = 0.002;
+
+std::string case_text(const std::string& end, const std::string& evolution) {
+  std::string t = kCase;
+  t.replace(t.find("@END@"), 5, end);
+  t.replace(t.find("@EVOLUTION@"), 11, evolution);
+  return t;
+}
+
+class TempDir {
+ public:
+  explicit TempDir(const std::string& name)
+      : path_(std::filesystem::temp_directory_path() / (name + "_" + std::to_string(::getpid()))) {
+    std::filesystem::remove_all(path_);
+  }
+  ~TempDir() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+// (operating hours, deepest depth) per row of liner_life.csv.
+std::vector<std::pair<double, double>> life_curve(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line.rfind("epoch,time,acceleration,operating_hours,calendar_years,max_depth,", 0), 0u);
+  std::vector<std::pair<double, double>> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::stringstream fields(line);
+    for (std::string cell; std::getline(fields, cell, ',');) v.push_back(std::stod(cell));
+    EXPECT_EQ(v.size(), 12u) << line;
+    if (v.size() == 12u) rows.emplace_back(v[3], v[5]);
+  }
+  return rows;
+}
+
+TEST(LinerLife, UniformSlidingWearsThroughAtTheLinearAnswer) {
+  const TempDir dir("chutewear_liner_life_uniform");
+  Case c = read_case_text(
+      case_text("2.0", "start: 0.1, window: 0.1, max_step_over_radius: 0.1, allowance: 0.002"),
+      "slide.yaml");
+  // The beads sit inside different triangles (not on the diagonal), as the layout assumes.
+  const TriangleMesh& rest = c.world.meshes[0].mesh();
+  ASSERT_EQ(rest.num_triangles(), 2u);
+  RunOptions options;
+  options.out_dir = dir.path().string();
+  Diagnostics diag;
+  const nlohmann::json s = run_case(c, options, diag);
+  ASSERT_EQ(s["stopped"], "worn through") << s.dump(2);
+  const nlohmann::json& w = s["chute"]["wear_evolution"];
+  ASSERT_TRUE(w["worn_through"].get<bool>());
+  const double rate = kW * (kMass * 9.81 / kTriangleArea) * kSpeed;  // m per operating second
+  const double expected_hours = kAllowance / rate / 3600.0;
+  // The only departure from the linear answer is the DEM's mean normal force over an epoch,
+  // m g + m Δv_z / T: the beads rest at both ends of each epoch (settled within ~15 ms; a
+  // residual 1e-5 m/s over T = 0.1 s is 1e-5 of m g), and the first epoch's residual bounce
+  // from the 0.1 mm start; 1e-3 bounds it.
+  const double life = w["life"]["hours"].get<double>();
+  EXPECT_NEAR(life / expected_hours, 1.0, 1e-3);
+  EXPECT_NEAR(w["life_over_naive"].get<double>(), 1.0, 1e-3);
+  EXPECT_NEAR(w["max_depth"]["value"].get<double>(), kAllowance, 1e-15);
+  // Uniform wear: the vertices wear as deep as the triangles, the volume is the Archard one.
+  EXPECT_NEAR(w["max_vertex_depth"]["value"].get<double>(), kAllowance, 1e-12);
+  EXPECT_NEAR(
+      w["removed_volume"]["value"].get<double>() / w["archard_volume"]["value"].get<double>(), 1.0,
+      1e-12);
+  // The life curve is the straight line depth = W p v t, row by row.
+  const auto curve = life_curve(dir.path() / "liner_life.csv");
+  ASSERT_GE(curve.size(), 4u);  // 2 mm at ≤ 0.5 mm per update
+  for (const auto& [hours, depth] : curve)
+    EXPECT_NEAR(depth / (rate * hours * 3600.0), 1.0, 1e-3) << hours << " h";
+  // The chute mesh was moved down by the allowance, everywhere.
+  for (const Vec3& v : c.world.meshes[0].mesh().vertices()) EXPECT_NEAR(v.z, -kAllowance, 1e-9);
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "liner.pvd"));
+  test::record("life_over_linear_answer_minus_1", life / expected_hours - 1.0);
+}
+
+// Bad input: exit-2 errors (InputError) naming the file, the key and the value.
+void expect_refused(const std::string& evolution, const std::string& key, const std::string& what,
+                    const std::string& end = "2.0") {
+  try {
+    read_case_text(case_text(end, evolution), "slide.yaml");
+    ADD_FAILURE() << evolution << " was accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("slide.yaml"), std::string::npos) << m;
+    EXPECT_NE(m.find(key), std::string::npos) << m;
+    EXPECT_NE(m.find(what), std::string::npos) << m;
+  }
+}
+
+TEST(LinerLife, BadInputIsRefused) {
+  expect_refused("acceleration: 0", "chute.wear_evolution.acceleration", "0");
+  expect_refused("acceleration: -5", "chute.wear_evolution.acceleration", "-5");
+  expect_refused("allowance: 0.005", "chute.wear_evolution.allowance", "0.005");
+  expect_refused("max_step_over_radius: 2", "chute.wear_evolution.max_step_over_radius", "2");
+  expect_refused("window: 0.01", "chute.wear_evolution.window", "0.01");
+  expect_refused("start: 3", "chute.wear_evolution.start", "3");
+  expect_refused("speed: 3", "chute.wear_evolution", "speed");
+}
+
+}  // namespace
+}  // namespace chutewear
