@@ -65,10 +65,10 @@ void MeshWall::deform_to(double t) {
 
 void MeshWall::place_vertices(double s) {
   std::vector<Vec3> x = reference_;
-  for (std::size_t v = 0; v < wear_.size(); ++v) x[v] += wear_[v];
   if (!deformation_.from.empty())
     for (std::size_t v = 0; v < x.size(); ++v)
-      x[v] += deformation_.from[v] + s * (deformation_.to[v] - deformation_.from[v]);
+      x[v] = reference_[v] + deformation_.from[v] + s * (deformation_.to[v] - deformation_.from[v]);
+  for (std::size_t v = 0; v < wear_.size(); ++v) x[v] += wear_[v];
   mesh_.move_vertices(x);
 }
 

@@ -17,7 +17,7 @@ namespace chutewear {
 namespace {
 
 constexpr char kMagic[8] = "CHWCKPT";
-constexpr std::uint32_t kVersion = 6;
+constexpr std::uint32_t kVersion = 7;
 
 // FNV-1a, 64 bits (Fowler, Noll & Vo; IETF draft-eastlake-fnv): each step h ← (h ⊕ byte) · p
 // is a bijection of h for a given byte, and a changed byte changes that step's result, so any
@@ -236,6 +236,19 @@ void fields(Archive& a, C& c) {
   a(k.max_displacement);
   a(k.max_von_mises);
   a(k.fem_frames);
+  auto& l = k.liner;
+  a(l.open);
+  a(l.worn_through);
+  a(l.epochs);
+  a(l.epoch_start);
+  a(l.volume_at_start);
+  a(l.depth);
+  a(l.operating);
+  a(l.initial_rate);
+  a(l.min_factor);
+  a(l.max_factor);
+  a(l.deepest);
+  a(l.frames);
 }
 
 }  // namespace

@@ -28,6 +28,20 @@ struct SourcesState {
 };
 
 /// The state of the chute coupling (run/chute_coupling.hpp) at the start of an interval.
+/// The worn chute of a wear-evolving run (docs/liner-life.md, run/liner_life.hpp); empty without.
+struct LinerLifeState {
+  std::uint8_t open = 0, worn_through = 0;    ///< the first epoch opened; the liner wore through
+  std::uint64_t epochs = 0;                   ///< epochs closed
+  double epoch_start = 0.0;                   ///< s, simulated
+  std::vector<double> volume_at_start;        ///< Archard volume per triangle then [m³]
+  std::vector<double> depth;                  ///< accelerated worn depth per triangle [m]
+  double operating = 0.0;                     ///< operating seconds stood for
+  double initial_rate = 0.0;                  ///< first epoch's deepest depth rate [m/s]
+  double min_factor = 0.0, max_factor = 0.0;  ///< acceleration factors used
+  std::uint32_t deepest = 0;                  ///< triangle of the deepest point
+  std::vector<std::pair<double, std::string>> frames;  ///< the liner.pvd listing so far
+};
+
 struct CouplingState {
   std::uint64_t interval = 0;   ///< intervals accepted so far
   std::uint64_t iteration = 1;  ///< pass of the current interval, from 1
@@ -40,6 +54,7 @@ struct CouplingState {
   double max_displacement = 0.0;         ///< largest max |u| of the accepted intervals [m]
   double max_von_mises = 0.0;            ///< largest max von Mises of them [Pa]
   std::vector<std::pair<double, std::string>> fem_frames;  ///< the fem.pvd listing so far
+  LinerLifeState liner;                                    ///< the worn chute (wear_evolution only)
 };
 
 /// What a checkpoint holds.

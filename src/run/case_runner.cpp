@@ -65,10 +65,6 @@ std::size_t particles_touching_meshes(const World& world) {
 
 // Reads the checkpoint of `dir` after checking it belongs to this case.
 Checkpoint load_for_resume(const std::string& dir, Case& c, double dt) {
-  if (c.chute && c.chute->wear_evolution)
-    throw InputError(c.file +
-                     ": chute.wear_evolution: a wear-evolving run cannot be resumed yet "
-                     "(its checkpoint does not hold the worn surface); run it afresh");
   Checkpoint ck = read_checkpoint(checkpoint_path(dir));
   if (ck.case_fingerprint != c.fingerprint)
     throw InputError(checkpoint_path(dir) + ": written for a different version of " + c.file +
@@ -182,7 +178,8 @@ nlohmann::json run_in_folder(Case& c, const RunOptions& options, Diagnostics& di
     coupling->open_outputs(resumed ? resumed->coupling : CouplingState{}, resumed.has_value());
   // A wear-evolving chute (docs/liner-life.md): epochs close at accepted interval ends.
   std::optional<LinerLife> life;
-  if (c.chute && c.chute->wear_evolution) life.emplace(c, options.out_dir);
+  if (c.chute && c.chute->wear_evolution)
+    life.emplace(c, options.out_dir, *coupling, c.world, resumed.has_value());
   std::optional<Checkpoint> snapshot;
   const std::uint64_t first_step = run.solver->step_count();
   if (!resumed) {
@@ -286,7 +283,7 @@ nlohmann::json run_in_folder(Case& c, const RunOptions& options, Diagnostics& di
         phases.charge(phases.restore);
         continue;
       }
-      const bool worn_through = life && life->after_interval(solver, c.world, *coupling, diag);
+      const bool worn_through = life && life->after_interval(solver, c.world, diag);
       coupling->begin_interval(solver);
       take_snapshot();
       coupling->start_pass(solver, c.world);

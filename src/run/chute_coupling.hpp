@@ -38,6 +38,9 @@ class ChuteCoupling {
   bool pass_ends(const Solver& solver, std::uint64_t total_steps) const;
   const CouplingState& state() const { return state_; }
   void set_state(const CouplingState& state) { state_ = state; }
+  /// The worn chute's part of the state (run/liner_life.hpp keeps it here, so the interval
+  /// snapshots and checkpoints carry it).
+  LinerLifeState& liner_state() { return state_.liner; }
 
   /// Opens the next interval at the solver's time: remembers the chute's impulses and sets
   /// the pass's deformation ramp (from where the mesh is to the last FEM displacement).

@@ -14,6 +14,7 @@
 #include "dem/solver.hpp"
 #include "geometry/triangle_mesh.hpp"
 #include "io/case.hpp"
+#include "io/checkpoint.hpp"
 #include "io/vtk_writer.hpp"
 #include "run/chute_coupling.hpp"
 
@@ -24,8 +25,12 @@ namespace chutewear {
 class LinerLife {
  public:
   /// Keeps the chute mesh as built (the rest surface, which must be unworn and undeformed) and
-  /// opens liner_life.csv and liner.pvd in `out_dir`.
-  LinerLife(const Case& c, const std::string& out_dir);
+  /// opens liner_life.csv and liner.pvd in `out_dir`. The epochs' state lives in the coupling's
+  /// (CouplingState::liner), so snapshots and checkpoints carry it; `resume`: continue from it,
+  /// dropping the CSV rows written after it, and put the worn surface back on the chute mesh
+  /// (the solver's checkpointed candidates were listed for it) and under the FEM.
+  LinerLife(const Case& c, const std::string& out_dir, ChuteCoupling& coupling, World& world,
+            bool resume);
 
   /// At the end of an accepted coupling interval at the solver's time: opens the first epoch
   /// once the time reaches `start`; closes an epoch whose window has passed: the factor
@@ -33,7 +38,7 @@ class LinerLife {
   /// to the allowance), worn depth h_t += a ΔQ_t / A_t, operating time += a · window; moves the
   /// chute mesh (re-listing the solver's candidates) and thins the FEM liner. Returns true at
   /// wear-through.
-  bool after_interval(Solver& solver, World& world, ChuteCoupling& coupling, Diagnostics& diag);
+  bool after_interval(Solver& solver, World& world, Diagnostics& diag);
 
   /// The "wear_evolution" block of summary.json's chute; warns when the run ended before
   /// wear-through.
@@ -41,6 +46,8 @@ class LinerLife {
 
  private:
   void write_frame(const std::vector<double>& vertex_depth);
+  // Vertex offsets of the worn surface (−d_v n) put on the chute mesh.
+  void wear_mesh(World& world, const std::vector<double>& vertex_depth) const;
 
   const WearEvolution& settings_;
   std::size_t mesh_index_;
@@ -48,15 +55,8 @@ class LinerLife {
   std::string out_dir_;
   TriangleMesh rest_;
   Vec3 normal_;  // the plate's unit normal, towards the bulk
-  bool open_ = false, worn_through_ = false;
-  std::uint64_t epochs_ = 0;
-  double epoch_start_ = 0.0;             // s, simulated
-  std::vector<double> volume_at_start_;  // Archard volume per triangle at the epoch start [m³]
-  std::vector<double> depth_;            // accelerated worn depth per triangle [m]
-  double operating_ = 0.0;               // operating seconds stood for so far
-  double initial_rate_ = 0.0;            // deepest triangle's depth rate of the first epoch [m/s]
-  double min_factor_ = 0.0, max_factor_ = 0.0;
-  std::uint32_t deepest_ = 0;  // triangle of the deepest point
+  ChuteCoupling& coupling_;
+  LinerLifeState& state_;  // in the coupling's state
   PvdSeries pvd_;
   std::ofstream csv_;
 };

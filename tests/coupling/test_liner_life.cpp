@@ -89,14 +89,15 @@ std::vector<std::pair<double, double>> life_curve(const std::filesystem::path& p
   std::ifstream in(path);
   std::string line;
   std::getline(in, line);
-  EXPECT_EQ(line.rfind("epoch,time,acceleration,operating_hours,calendar_years,max_depth,", 0), 0u);
+  EXPECT_EQ(line.rfind("epoch,step,time,acceleration,operating_hours,calendar_years,max_depth,", 0),
+            0u);
   std::vector<std::pair<double, double>> rows;
   while (std::getline(in, line)) {
     std::vector<double> v;
     std::stringstream fields(line);
     for (std::string cell; std::getline(fields, cell, ',');) v.push_back(std::stod(cell));
-    EXPECT_EQ(v.size(), 12u) << line;
-    if (v.size() == 12u) rows.emplace_back(v[3], v[5]);
+    EXPECT_EQ(v.size(), 13u) << line;
+    if (v.size() == 13u) rows.emplace_back(v[4], v[6]);
   }
   return rows;
 }
@@ -119,12 +120,12 @@ TEST(LinerLife, UniformSlidingWearsThroughAtTheLinearAnswer) {
   const double rate = kW * (kMass * 9.81 / kTriangleArea) * kSpeed;  // m per operating second
   const double expected_hours = kAllowance / rate / 3600.0;
   // The only departure from the linear answer is the DEM's mean normal force over an epoch,
-  // m g + m Δv_z / T: the beads rest at both ends of each epoch (settled within ~15 ms; a
-  // residual 1e-5 m/s over T = 0.1 s is 1e-5 of m g), and the first epoch's residual bounce
-  // from the 0.1 mm start; 1e-3 bounds it.
+  // m g + m Δv_z / T: the beads rest at both ends of each epoch (settled within ~15 ms of
+  // each 0.5 mm drop, restitution 0.1), so Δv_z is far below 1e-7 m/s, 1e-6 of g T; the
+  // bound 1e-6 (measured 4e-13).
   const double life = w["life"]["hours"].get<double>();
-  EXPECT_NEAR(life / expected_hours, 1.0, 1e-3);
-  EXPECT_NEAR(w["life_over_naive"].get<double>(), 1.0, 1e-3);
+  EXPECT_NEAR(life / expected_hours, 1.0, 1e-6);
+  EXPECT_NEAR(w["life_over_naive"].get<double>(), 1.0, 1e-6);
   EXPECT_NEAR(w["max_depth"]["value"].get<double>(), kAllowance, 1e-15);
   // Uniform wear: the vertices wear as deep as the triangles, the volume is the Archard one.
   EXPECT_NEAR(w["max_vertex_depth"]["value"].get<double>(), kAllowance, 1e-12);
@@ -135,7 +136,7 @@ TEST(LinerLife, UniformSlidingWearsThroughAtTheLinearAnswer) {
   const auto curve = life_curve(dir.path() / "liner_life.csv");
   ASSERT_GE(curve.size(), 4u);  // 2 mm at ≤ 0.5 mm per update
   for (const auto& [hours, depth] : curve)
-    EXPECT_NEAR(depth / (rate * hours * 3600.0), 1.0, 1e-3) << hours << " h";
+    EXPECT_NEAR(depth / (rate * hours * 3600.0), 1.0, 1e-6) << hours << " h";
   // The chute mesh was moved down by the allowance, everywhere.
   for (const Vec3& v : c.world.meshes[0].mesh().vertices()) EXPECT_NEAR(v.z, -kAllowance, 1e-9);
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "liner.pvd"));

@@ -25,6 +25,36 @@ def run(*args, timeout=120):
     return subprocess.run([BIN, *args], capture_output=True, text=True, timeout=timeout)
 
 
+def assert_same_outputs(test, whole, parts, files, summary_keys):
+    """A resumed run (`parts`) wrote `files` byte for byte as the uninterrupted one (`whole`),
+    and the same summary values under `summary_keys`; it did resume. Returns both summaries."""
+    for name in files:
+        with open(os.path.join(whole, name), "rb") as a, \
+                open(os.path.join(parts, name), "rb") as b:
+            test.assertEqual(a.read(), b.read(), name + " differs after resume")
+    with open(os.path.join(whole, "summary.json")) as a, \
+            open(os.path.join(parts, "summary.json")) as b:
+        sa, sb = json.load(a), json.load(b)
+    for key in summary_keys:
+        test.assertEqual(sa[key], sb[key], key)
+    test.assertGreater(sb["resumed_from_step"], 0)
+    return sa, sb
+
+
+def kill_when(args, ready, linger, timeout=600):
+    """Starts the program with `args`, waits until ready() (polled every 20 ms), lets it run
+    `linger` s more and kills it with SIGKILL. Returns whether it was still running then."""
+    p = subprocess.Popen([BIN, *args], stderr=subprocess.PIPE, text=True)
+    deadline = time.time() + timeout
+    while time.time() < deadline and p.poll() is None and not ready():
+        time.sleep(0.02)
+    time.sleep(linger)
+    alive = p.poll() is None
+    p.send_signal(signal.SIGKILL)
+    p.communicate(timeout=30)
+    return alive
+
+
 def read_vtp(path):
     reader = vtk.vtkXMLPolyDataReader()
     reader.SetFileName(path)

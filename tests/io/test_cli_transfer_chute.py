@@ -7,8 +7,6 @@ import json
 import math
 import os
 import re
-import signal
-import subprocess
 import tempfile
 import time
 import unittest
@@ -16,7 +14,7 @@ import unittest
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
-from test_cli import BIN, HERE, ROOT, pvd_files, read_vtp, run
+from test_cli import HERE, ROOT, assert_same_outputs, kill_when, pvd_files, read_vtp, run
 
 G = 9.81
 GOLDEN = os.path.join(HERE, "golden", "transfer_chute_short.json")
@@ -197,37 +195,24 @@ class KillAndResume(unittest.TestCase):
             r = run("run", case, "--out", whole, "--quiet", "--threads", "1", "--no-report",
                     timeout=900)
             self.assertEqual(r.returncode, 0, r.stderr)
-            p = subprocess.Popen([BIN, "run", case, "--out", parts, "--quiet", "--threads", "1",
-                                  "--no-report", "--checkpoint-every", "0.5"],
-                                 stderr=subprocess.PIPE, text=True)
             ck = os.path.join(parts, "checkpoint.bin")
-            deadline = time.time() + 600
+
             # Kill it mid-flow: after the stream has reached the chute (coupling rows with a
             # load) and a checkpoint was written since.
-            while time.time() < deadline and p.poll() is None:
-                rows = read_rows(os.path.join(parts, "coupling.csv")) \
-                    if os.path.exists(os.path.join(parts, "coupling.csv")) else []
-                if len(rows) >= 19 and os.path.exists(ck):
-                    break
-                time.sleep(0.05)
-            self.assertIsNone(p.poll(), "the run ended before it could be killed")
-            time.sleep(0.7)
-            p.send_signal(signal.SIGKILL)
-            p.communicate(timeout=30)
+            def ready():
+                coupling = os.path.join(parts, "coupling.csv")
+                return os.path.exists(coupling) and len(read_rows(coupling)) >= 19 \
+                    and os.path.exists(ck)
+            self.assertTrue(kill_when(["run", case, "--out", parts, "--quiet", "--threads", "1",
+                                       "--no-report", "--checkpoint-every", "0.5"], ready, 0.7),
+                            "the run ended before it could be killed")
             self.assertFalse([n for n in os.listdir(parts) if n.endswith(".tmp")])
             r = run("run", case, "--out", parts, "--quiet", "--threads", "1", "--no-report",
                     "--resume", timeout=900)
             self.assertEqual(r.returncode, 0, r.stderr)
-            for name in ("timeseries.csv", "coupling.csv", "fem.pvd", "mesh_chute.pvd"):
-                with open(os.path.join(whole, name), "rb") as a, \
-                        open(os.path.join(parts, name), "rb") as b:
-                    self.assertEqual(a.read(), b.read(), name + " differs after resume")
-            with open(os.path.join(whole, "summary.json")) as a, \
-                    open(os.path.join(parts, "summary.json")) as b:
-                sa, sb = json.load(a), json.load(b)
-            for key in ("chute", "coupling", "mass_balance", "meshes", "steps"):
-                self.assertEqual(sa[key], sb[key], key)
-            self.assertGreater(sb["resumed_from_step"], 0)
+            assert_same_outputs(self, whole, parts,
+                                ("timeseries.csv", "coupling.csv", "fem.pvd", "mesh_chute.pvd"),
+                                ("chute", "coupling", "mass_balance", "meshes", "steps"))
 
 
 class MomentumFlux(unittest.TestCase):
