@@ -27,13 +27,12 @@ namespace {
 // Beads of radius 5 mm, 2500 kg/m³ (m = 1.309 g), 0.1 mm above the plate at the centroids of
 // its two triangles (make_plate splits the cell along (0,0)–(L,L): centroids (L/3, 2L/3) and
 // (2L/3, L/3)). Restitution 0.1: after each 0.5 mm drop of the worn surface the beads settle
-// within ~15 ms of the 0.1 s epoch. Fn is clamped ≥ 0, so Σ|Fn| dt is the momentum balance
-// m g T + m Δv_z exactly.
+// within ~15 ms of the 0.1 s epoch. The default normal damping never pulls (Fn ≥ 0), so
+// Σ|Fn| dt is the momentum balance m g T + m Δv_z exactly.
 constexpr const char* kCase = R"(name: slide
 materials:
   - {name: bead, density: 2500, shear_modulus: 1.0e7, poisson_ratio: 0.25}
   - {name: steel, density: 7800, shear_modulus: 1.0e7, poisson_ratio: 0.3}
-contact: {clamp_normal_force: true}
 interactions:
   - {materials: [bead, bead], restitution: 0.1, sliding_friction: 0.0, rolling_friction: 0.0}
   - {materials: [bead, steel], restitution: 0.1, sliding_friction: 0.0, rolling_friction: 0.0,

@@ -6,7 +6,6 @@ name: slide
 materials:
   - {name: bead, density: 2500, shear_modulus: 1.0e7, poisson_ratio: 0.25}
   - {name: steel, density: 7800, shear_modulus: 1.0e7, poisson_ratio: 0.3}
-contact: {clamp_normal_force: true}
 interactions:
   - {materials: [bead, bead], restitution: 0.1, sliding_friction: 0.0, rolling_friction: 0.0}
   - {materials: [bead, steel], restitution: 0.1, sliding_friction: 0.0, rolling_friction: 0.0,
