@@ -23,6 +23,9 @@ PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 FIGURES = ("chute_wear_depth.png", "chute_mean_pressure.png", "plate_displacement.png",
            "plate_von_mises.png", "energies.png", "wear_history.png", "particles_and_mass.png",
            "coupling.png")
+LIFE_FIGURES = ("liner_life_curve.png", "liner_life_structure.png",
+                "liner_worn_depth_first.png", "liner_worn_depth_middle.png",
+                "liner_worn_depth_last.png")
 # Injected into a copy of the report, never into the report itself: records, once the page has
 # loaded, whether each <img> decoded ([src, complete && naturalWidth > 0]).
 IMAGE_CHECK = """<pre id="image-check"></pre><script>
@@ -85,6 +88,17 @@ def chromium_image_check(index):
     return json.loads(found.group(1)) if found and found.group(1) else None
 
 
+def assert_pngs(test, folder, names):
+    """Each named file of folder is a PNG of some size."""
+    for name in names:
+        path = os.path.join(folder, name)
+        test.assertTrue(os.path.isfile(path), name)
+        with open(path, "rb") as f:
+            data = f.read()
+        test.assertGreater(len(data), 1000, name)
+        test.assertEqual(data[:8], PNG_SIGNATURE, name)
+
+
 class FullReport(unittest.TestCase):
     """A coupled run with every file: all figures, key numbers, run warnings."""
 
@@ -105,13 +119,7 @@ class FullReport(unittest.TestCase):
         self.assertEqual(self.result.stdout, "", "--quiet prints nothing on success")
         images = parse_report(self.index).images
         self.assertEqual(sorted(images), sorted(FIGURES))
-        for name in images:
-            path = os.path.join(os.path.dirname(self.index), name)
-            self.assertTrue(os.path.isfile(path), name)
-            with open(path, "rb") as f:
-                data = f.read()
-            self.assertGreater(len(data), 1000, name)
-            self.assertEqual(data[:8], PNG_SIGNATURE, name)
+        assert_pngs(self, os.path.dirname(self.index), images)
 
     def test_is_self_contained(self):
         with open(self.index, encoding="utf-8") as f:
@@ -136,6 +144,7 @@ class FullReport(unittest.TestCase):
         self.assertIn("two-way", page)
         self.assertNotIn("not in this run", page)
         self.assertNotIn("report's checks", page, "a steady, converged run raises no check")
+        self.assertNotIn("Liner life, simulated", page, "no wear evolution, no such section")
 
     @unittest.skipUnless(os.path.exists(CHROMIUM), CHROMIUM + " is absent: the in-browser "
                          "image check is skipped (apt-get install chromium)")
@@ -144,6 +153,86 @@ class FullReport(unittest.TestCase):
         self.assertIsNotNone(checked, "Chromium did not run the page's load handler")
         self.assertEqual(sorted(src for src, _ in checked), sorted(FIGURES))
         self.assertEqual([src for src, ok in checked if not ok], [], "figures that failed")
+
+
+class LinerLifeReport(unittest.TestCase):
+    """A run of chute.wear_evolution (docs/liner-life.md): the simulated-life section near the
+    top, with the life, the naive estimate, where it wears through, the life curve, the
+    structure over the life and maps of the worn surface at three stages."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.results = os.path.join(cls.tmp.name, "results")
+        make_results(cls.results, wear_evolution=True)
+        cls.result = report(cls.results, "--quiet")
+        cls.index = os.path.join(cls.results, "report", "index.html")
+        with open(cls.index, encoding="utf-8") as f:
+            cls.page = f.read()
+        with open(os.path.join(cls.results, "summary.json")) as f:
+            cls.evolution = json.load(f)["chute"]["wear_evolution"]
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def section(self):
+        found = re.search(r'<section id="liner-life">(.*?)</section>', self.page, re.S)
+        self.assertIsNotNone(found, "no liner-life section")
+        return found.group(1)
+
+    def test_writes_the_life_figures_as_pngs(self):
+        self.assertEqual(self.result.returncode, 0, self.result.stderr)
+        images = parse_report(self.index).images
+        self.assertEqual(sorted(images), sorted(FIGURES + LIFE_FIGURES))
+        assert_pngs(self, os.path.dirname(self.index), images)
+
+    def test_the_life_the_naive_estimate_and_where_near_the_top(self):
+        body = self.section()
+        # The fixture: worn through at 30 000 h = 5 years at 6000 h/year; the first epoch's
+        # rate gives 30 000 / 0.2^1.1 = 35 2xx h (rounded to 3 digits: 35,200 h), ratio 0.851.
+        self.assertIn("30,000 operating hours = 5 years", body)
+        self.assertIn("35,200 h = 5.87 years", body)
+        self.assertIn(f"{self.evolution['life_over_naive']:.3f}", body)
+        self.assertIn(f"triangle {self.evolution['deepest_point']['triangle']}", body)
+        self.assertIn("first epoch → last epoch", body)
+        self.assertIn("54.26 → 75 µm", body)   # 50 µm × (1 + 0.5 · 0.2^1.1), then × 1.5
+        sections = re.findall(r'<section id="([^"]+)"', self.page)
+        self.assertLess(sections.index("liner-life"), sections.index("key-numbers"))
+
+    def test_maps_the_first_middle_and_last_epoch(self):
+        body = self.section()
+        for frame in ("liner_00001.vtp", "liner_00003.vtp", "liner_00005.vtp"):
+            self.assertIn(frame, body)
+
+    @unittest.skipUnless(os.path.exists(CHROMIUM), CHROMIUM + " is absent")
+    def test_every_figure_loads_in_chromium(self):
+        checked = chromium_image_check(self.index)
+        self.assertIsNotNone(checked, "Chromium did not run the page's load handler")
+        self.assertEqual(sorted(src for src, _ in checked), sorted(FIGURES + LIFE_FIGURES))
+        self.assertEqual([src for src, ok in checked if not ok], [], "figures that failed")
+
+    def test_without_the_csv_and_frames_the_numbers_stay_and_it_says_so(self):
+        with tempfile.TemporaryDirectory() as d:
+            make_results(d, wear_evolution=True)
+            os.remove(os.path.join(d, "liner_life.csv"))
+            os.remove(os.path.join(d, "liner.pvd"))
+            r = report(d, "--quiet")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(os.path.join(d, "report", "index.html"), encoding="utf-8") as f:
+                body = re.search(r'<section id="liner-life">(.*?)</section>', f.read(), re.S)
+            self.assertIn("30,000 operating hours", body.group(1))
+            for name in ("liner_life.csv", "liner.pvd"):
+                self.assertIn(f"not in this run (no <code>{name}</code>)", body.group(1))
+
+    def test_a_listed_worn_frame_that_is_missing_is_exit_2(self):
+        with tempfile.TemporaryDirectory() as d:
+            make_results(d, wear_evolution=True)
+            frame = os.path.join(d, "liner_00003.vtp")
+            os.remove(frame)
+            r = report(d, "--quiet")
+            self.assertEqual(r.returncode, 2, r.stderr)
+            self.assertIn(f"error: {frame}: listed in", r.stderr)
 
 
 class PartialReport(unittest.TestCase):

@@ -67,6 +67,10 @@ FIGURE_ENERGY = "energies.png"
 FIGURE_WEAR_HISTORY = "wear_history.png"
 FIGURE_FLOW = "particles_and_mass.png"
 FIGURE_COUPLING = "coupling.png"
+FIGURE_LIFE_CURVE = "liner_life_curve.png"
+FIGURE_LIFE_STRUCTURE = "liner_life_structure.png"
+FIGURE_WORN = "liner_worn_depth_{stage}.png"      # stage: first, middle, last
+LIFE_COLUMNS = ("epoch", "operating_hours", "max_depth", "max_displacement", "max_von_mises")
 
 CSS = """
 body { font-family: sans-serif; max-width: 62em; margin: 2em auto; padding: 0 1em;
@@ -142,21 +146,33 @@ def load_summary(results):
     return summary
 
 
-def last_frame(pvd):
-    """Time and path of the last data set a ParaView .pvd collection lists."""
+def pvd_datasets(pvd):
+    """The DataSet elements a ParaView .pvd collection lists; InputError when there are none."""
     try:
         datasets = list(ET.parse(pvd).getroot().iter("DataSet"))
     except ET.ParseError as e:
         raise InputError(pvd, f"not valid XML ({e})")
     if not datasets or not datasets[-1].get("file"):
         raise InputError(pvd, "lists no frames")
-    path = os.path.join(os.path.dirname(pvd), datasets[-1].get("file"))
+    return datasets
+
+
+def listed_frame(pvd, dataset):
+    """Time and path of one data set of a .pvd; InputError when its file is missing."""
+    if not dataset.get("file"):
+        raise InputError(pvd, "lists a frame without a file")
+    path = os.path.join(os.path.dirname(pvd), dataset.get("file"))
     if not os.path.isfile(path):
         raise InputError(path, f"listed in {pvd} but not found")
     try:
-        return float(datasets[-1].get("timestep", "nan")), path
+        return float(dataset.get("timestep", "nan")), path
     except ValueError:
-        raise InputError(pvd, f"timestep {datasets[-1].get('timestep')!r} is not a number")
+        raise InputError(pvd, f"timestep {dataset.get('timestep')!r} is not a number")
+
+
+def last_frame(pvd):
+    """Time and path of the last data set a ParaView .pvd collection lists."""
+    return listed_frame(pvd, pvd_datasets(pvd)[-1])
 
 
 def read_vtk_xml(reader, path):
@@ -324,6 +340,13 @@ def format_number(x):
         return f"{x:,.0f}"
     if 1e-3 <= size < 1e4:
         return f"{x:.4g}"
+    return format_power(x)
+
+
+def format_power(x):
+    """A number as HTML in powers of ten, 4 significant digits: 1.370 × 10<sup>8</sup>."""
+    if not isinstance(x, (int, float)) or not math.isfinite(x):
+        return "—"
     mantissa, exponent = f"{x:.3e}".split("e")
     return f"{mantissa}&#8239;×&#8239;10<sup>{int(exponent)}</sup>".replace("-", "−")
 
@@ -385,13 +408,16 @@ def contour_levels(values):
     return np.linspace(low, high if high > low else low + 1.0, 21)
 
 
-def draw_map(path, tri, values, *, per_cell, title, quantity, unit, cmap):
+def draw_map(path, tri, values, *, per_cell, title, quantity, unit, cmap, limits=None):
     """Writes a map over a triangulation in mm of values per triangle (flat colours) or per
-    point (filled contours), with a colour bar in the display unit and the maximum marked."""
-    factor, label = display_unit(unit, float(np.abs(values).max()))
+    point (filled contours), with a colour bar in the display unit and the maximum marked;
+    `limits` (low, high) fixes the colour scale of a per-triangle map (maps to compare)."""
+    scale = np.abs(values).max() if limits is None else max(abs(limits[0]), abs(limits[1]))
+    factor, label = display_unit(unit, float(scale))
     fig, ax = map_figure(tri)
     if per_cell:
-        image = ax.tripcolor(tri, facecolors=values / factor, shading="flat", cmap=cmap)
+        fixed = {} if limits is None else {"vmin": limits[0] / factor, "vmax": limits[1] / factor}
+        image = ax.tripcolor(tri, facecolors=values / factor, shading="flat", cmap=cmap, **fixed)
         peak = tri.triangles[np.argmax(values)]
         x, y = tri.x[peak].mean(), tri.y[peak].mean()
     else:
@@ -454,6 +480,33 @@ def draw_coupling(path, coupling):
     bottom.set_ylabel("iterations")
     bottom.set_xlabel("coupling interval")
     bottom.grid(True, axis="y", alpha=0.3)
+    fig.savefig(path, dpi=DPI)
+
+
+def draw_life_curve(path, life, allowance, naive_hours, hours_per_year):
+    """Writes the life curve: the deepest point's depth (mm) against operating hours, from the
+    unworn liner through every epoch, the allowance as a line and the naive straight line
+    (allowance / initial rate) for comparison; years at the duty on the top axis."""
+    fig = Figure(figsize=(8.0, 4.6), layout="constrained")
+    ax = fig.add_subplot()
+    hours = np.concatenate(([0.0], life["operating_hours"]))
+    ax.plot(hours, np.concatenate(([0.0], life["max_depth"])) * 1e3, marker="o",
+            label="simulated: deepest point")
+    if naive_hours:
+        ax.plot([0.0, naive_hours], [0.0, allowance * 1e3], color="0.4", linestyle=":",
+                label="naive: allowance / initial rate")
+    ax.axhline(allowance * 1e3, color="tab:red", linestyle="--",
+               label=f"allowance {allowance * 1e3:.3g} mm")
+    if hours_per_year:
+        top = ax.secondary_xaxis("top", functions=(lambda h: h / hours_per_year,
+                                                   lambda y: y * hours_per_year))
+        top.set_xlabel(f"years at {hours_per_year:g} h/year")
+    ax.set_xlim(left=0.0)
+    ax.set_ylim(bottom=0.0)
+    ax.set_xlabel("operating hours [h]")
+    ax.set_ylabel("deepest depth [mm]")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize="small", loc="lower right")
     fig.savefig(path, dpi=DPI)
 
 
@@ -718,6 +771,153 @@ def deformation_section(results, out_dir, chute_frame):
     return section_html("deformation", title, "\n".join(parts))
 
 
+def read_liner_life(results):
+    """liner_life.csv as columns, or None when the run has none."""
+    path = os.path.join(results, "liner_life.csv")
+    if not os.path.isfile(path):
+        return None
+    table = read_csv(path)
+    require_columns(path, table, LIFE_COLUMNS)
+    return table
+
+
+def life_rows(evolution, life, frame):
+    """Rows of the simulated-life table: the life, the naive estimate, where it wears through,
+    the epochs, the structure at the start and end, the volume check."""
+    hours_per_year = (evolution.get("life") or {}).get("at_hours_per_year")
+    naive = evolution.get("naive_life_hours")
+    rows = []
+    if isinstance(naive, (int, float)):
+        years = f" = {format_rounded(naive / hours_per_year)} years" if hours_per_year else ""
+        rows.append(("Naive estimate", f"{format_rounded(naive)} h{years}",
+                     f"allowance / the first epoch's deepest rate "
+                     f"{quantity_html(evolution.get('initial_rate'))}: the geometry as built"))
+    ratio = evolution.get("life_over_naive")
+    if isinstance(ratio, (int, float)):
+        change = f"{100 * (ratio - 1):+.1f}".replace("-", "−")
+        rows.append(("Simulated / naive", f"{ratio:.3f}",
+                     f"{change} % from the worn geometry and the epochs' flow"))
+    deepest = evolution.get("deepest_point") or {}
+    position = deepest.get("position")
+    if isinstance(position, list) and len(position) == 3:
+        where = ("(" + ", ".join(f"{x:.3f}" for x in position) + ") m, world").replace("-", "−")
+        if frame is not None:
+            u, v = frame.project(np.array(position, dtype=float))
+            where += f"; {u * 1e3:.0f} mm along, {v * 1e3:.0f} mm across in the maps"
+        rows.append(("Wears through first at" if evolution.get("worn_through")
+                     else "Deepest triangle", f"triangle {count_html(deepest.get('triangle'))}",
+                     where))
+    rows.append(("Deepest point", quantity_html(evolution.get("max_depth")),
+                 f"of the {quantity_html(evolution.get('allowance'))} allowance; deepest vertex "
+                 f"{quantity_html(evolution.get('max_vertex_depth'))}"))
+    factors = evolution.get("acceleration") or {}
+    rows.append(("Epochs", count_html(evolution.get("epochs")),
+                 f"acceleration factors {format_power(factors.get('min', math.nan))} to "
+                 f"{format_power(factors.get('max', math.nan))}; at most "
+                 f"{quantity_html(evolution.get('max_step'))} per update"))
+    if life is not None and len(life["epoch"]) > 0:
+        for key, label, unit in (("max_displacement", "Max deformation", "m"),
+                                 ("max_von_mises", "Max von Mises stress", "Pa")):
+            first, last = float(life[key][0]), float(life[key][-1])
+            factor, name = display_unit(unit, max(abs(first), abs(last)))
+            rows.append((label, f"{format_number(first / factor)} → "
+                         f"{format_number(last / factor)} {html.escape(name)}",
+                         "first epoch → last epoch (liner_life.csv)"))
+    rows.append(("Volume removed", quantity_html(evolution.get("removed_volume")),
+                 f"from the mesh; Archard volume {quantity_html(evolution.get('archard_volume'))}"))
+    return rows
+
+
+def life_headline(evolution):
+    """The simulated life in one sentence, or why there is none."""
+    life = evolution.get("life")
+    if evolution.get("worn_through") and isinstance(life, dict):
+        return (f"<p>Worn through after <strong>{format_rounded(life.get('hours'))} operating "
+                f"hours = {format_rounded(life.get('years'))} years</strong> at "
+                f"{format_number(life.get('at_hours_per_year', 0))} h/year: the chute worn in "
+                "epoch by epoch, the FEM liner thinned with it.</p>")
+    return (f"<p><strong>Not worn through</strong> by the end of the run: deepest point "
+            f"{quantity_html(evolution.get('max_depth'))} of the "
+            f"{quantity_html(evolution.get('allowance'))} allowance after "
+            f"{quantity_html(evolution.get('operating_hours'))} of operation.</p>")
+
+
+def worn_stages(pvd):
+    """(stage, time, path) of the liner frames to map: after the first, a middle and the last
+    epoch (frame 0 is the unworn liner); fewer when there are fewer epochs."""
+    datasets = pvd_datasets(pvd)[1:]
+    picks = sorted({0, (len(datasets) - 1) // 2, len(datasets) - 1}) if datasets else []
+    names = ("first", "middle", "last") if len(picks) == 3 else ("first", "last")[-len(picks):]
+    return [(name, *listed_frame(pvd, datasets[i])) for name, i in zip(names, picks)]
+
+
+def worn_maps(results, out_dir, frame, hours_per_year):
+    """Maps of worn_depth on the chute after the first, a middle and the last epoch
+    (liner.pvd), one colour scale for all; their HTML."""
+    pvd = os.path.join(results, "liner.pvd")
+    if not os.path.isfile(pvd):
+        return absent_html("worn-surface frames", "liner.pvd")
+    stages = []
+    for stage, hours, path in worn_stages(pvd):
+        poly = read_vtk_xml(vtkXMLPolyDataReader(), path)
+        depth = array_or_none(poly.GetCellData(), "worn_depth")
+        if depth is None:
+            raise InputError(path, "has no cell array worn_depth")
+        points = vtk_to_numpy(poly.GetPoints().GetData())
+        triangles = triangles_of(poly.GetPolys(), path)
+        frame = frame or fit_plane_frame(points, mean_triangle_normal(points, triangles))
+        stages.append((stage, hours, path, depth,
+                       projected_triangulation(frame, points, triangles)))
+    if not stages:
+        return '<p class="absent">liner.pvd lists no epoch yet.</p>'
+    top = max(float(depth.max()) for *_, depth, _ in stages)
+    parts = []
+    for stage, hours, path, depth, tri in stages:
+        figure = FIGURE_WORN.format(stage=stage)
+        years = f" = {hours / hours_per_year:.2f} years" if hours_per_year else ""
+        draw_map(os.path.join(out_dir, figure), tri, depth, per_cell=True,
+                 title=f"Worn depth after {hours:,.0f} operating hours{years}",
+                 quantity="worn depth", unit="m", cmap="inferno", limits=(0.0, top or 1.0))
+        parts.append(figure_html(figure, f"Worn depth of each triangle, {stage} stage "
+                                 f"({os.path.basename(path)}); one colour scale for all stages."))
+    return "\n".join(parts)
+
+
+def liner_life_section(summary, results, out_dir, frame):
+    """The simulated liner life (chute.wear_evolution): the life and the naive estimate, where
+    it wears through, the life curve, the structure over the life, maps of the worn surface;
+    "" when the run did not evolve the wear."""
+    evolution = chute_numbers(summary).get("wear_evolution")
+    if not isinstance(evolution, dict):
+        return ""
+    life = read_liner_life(results)
+    hours_per_year = (evolution.get("life") or {}).get("at_hours_per_year") or \
+        (chute_numbers(summary).get("duty") or {}).get("hours_per_year")
+    parts = [life_headline(evolution), table_html(life_rows(evolution, life, frame))]
+    if life is None:
+        parts.append(absent_html("life curve", "liner_life.csv"))
+    elif len(life["epoch"]) == 0:
+        parts.append('<p class="absent">liner_life.csv has no epochs yet.</p>')
+    else:
+        allowance = quantity_value(evolution.get("allowance")) or float(life["max_depth"].max())
+        draw_life_curve(os.path.join(out_dir, FIGURE_LIFE_CURVE), life, allowance,
+                        evolution.get("naive_life_hours"), hours_per_year)
+        parts.append(figure_html(FIGURE_LIFE_CURVE, "Depth of the deepest triangle after each "
+                                 "epoch against operating hours; dashed: the allowance; "
+                                 "dotted: the naive straight line at the first epoch's rate."))
+        hours = life["operating_hours"]
+        draw_panels(os.path.join(out_dir, FIGURE_LIFE_STRUCTURE), [
+            Panel("max displacement", "m", [("last interval of each epoch", hours,
+                                             life["max_displacement"])]),
+            Panel("max von Mises stress", "Pa", [("last interval of each epoch", hours,
+                                                  life["max_von_mises"])])],
+            "operating hours [h]")
+        parts.append(figure_html(FIGURE_LIFE_STRUCTURE, "Deformation and von Mises stress of "
+                                 "the plate over the life, as the liner thins."))
+    parts.append(worn_maps(results, out_dir, frame, hours_per_year))
+    return section_html("liner-life", "Liner life, simulated", "\n".join(parts))
+
+
 def read_timeseries(results):
     """timeseries.csv as columns, or None when the run has none."""
     path = os.path.join(results, "timeseries.csv")
@@ -957,6 +1157,9 @@ def write_report(results, out):
         time_series_section(series, folder, summary),
         coupling_section(coupling, folder),
     ]
+    simulated_life = liner_life_section(summary, results, folder, frame)
+    if simulated_life:     # a run without wear evolution renders as it always did
+        sections.insert(1, simulated_life)
     index = os.path.join(folder, "index.html")
     write_text(index, page_html(summary, results, sections))
     return index
