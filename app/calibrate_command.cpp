@@ -39,10 +39,10 @@ int disc(const CalibrateArgs& a) {
   if (!a.quiet) {
     std::cout << "best: " << j["best"].dump() << "\nprofile error " << std::setprecision(3)
               << 1e3 * j["error_m"].get<double>() << " mm (measured rise "
-              << 1e3 * j["measured_rise_m"].get<double>() << " mm)\nnot pinned down by the "
-              << "profile: " << j["not_pinned_down"].dump() << "\nmaterial file: " << out
-              << "/material.yaml; details: " << out << "/calibration.json ("
-              << j["wall_s"].get<double>() << " s)\n";
+              << 1e3 * j["measured_rise_m"].get<double>() << " mm)\nnot identified by the "
+              << "profile (left at their prior): " << j["not_identified"].dump()
+              << "\nmaterial file: " << out << "/material.yaml; details: " << out
+              << "/calibration.json (" << j["wall_s"].get<double>() << " s)\n";
   }
   return 0;
 }

@@ -97,36 +97,55 @@ json calibrate_disc(const DiscCalibration& c, const std::string& out_dir, const 
   const BatchEvaluator evaluate = [&dem](const auto& points) { return dem(points); };
   const SearchResult r =
       search_profile(c.measured, static_cast<int>(c.parameters.size()), c.search, evaluate);
-  // The confirmation: the surrogate of every run, minimised from the best run, run once more
-  // with its frames kept. The reported best is the least error of all DEM runs, this one
-  // included.
-  log("confirmation run at the surrogate's optimum");
+  // The verdict: a coefficient the profile does not identify stays at its prior (the rig's
+  // `coefficients`, default Table 3). The confirmation: the surrogate of every run minimised
+  // over the identified ones from the best run, the others at their priors, run once more with
+  // its frames kept; its coefficients are the calibrated ones.
+  const Identifiability& id = r.identifiability;
+  std::vector<double> start = r.evaluations[r.best].u;
+  for (std::size_t k = 0; k < c.parameters.size(); ++k) {
+    const ParameterRange& p = c.parameters[k];
+    FrictionCoefficients prior = c.rig.grains.coefficients;
+    if (!id.identified[k]) start[k] = (coefficient(prior, p.name) - p.lo) / (p.hi - p.lo);
+  }
+  log("confirmation run at the surrogate's optimum over the identified coefficients");
   const std::vector<double> u_conf =
-      surrogate_optimum(r.evaluations, c.measured, r.evaluations[r.best].u);
+      surrogate_optimum(r.evaluations, c.measured, start, id.identified);
   DiscTesterParams conf_rig = c.rig;
   conf_rig.grains.coefficients = coefficients_at(c, u_conf);
+  for (std::size_t k = 0; k < c.parameters.size(); ++k) {
+    FrictionCoefficients prior = c.rig.grains.coefficients;
+    if (!id.identified[k])
+      coefficient(conf_rig.grains.coefficients, c.parameters[k].name) =
+          coefficient(prior, c.parameters[k].name);
+  }
   const auto t_conf = std::chrono::steady_clock::now();
   const SteadyProfile confirm = run_disc_point(conf_rig, c.file, out_dir + "/confirmation", true);
   const double confirm_wall = seconds_since(t_conf);
   const double confirm_error = profile_error(confirm.mean, c.measured);
-  const bool confirmed_best = confirm_error <= r.evaluations[r.best].error;
-  const double best_error = confirmed_best ? confirm_error : r.evaluations[r.best].error;
-  DiscTesterParams best_rig = c.rig;
-  best_rig.grains.coefficients =
-      confirmed_best ? conf_rig.grains.coefficients : coefficients_at(c, r.evaluations[r.best].u);
-  const FrictionCoefficients best = best_rig.grains.coefficients;
-  const Identifiability& id = r.identifiability;
+  const FrictionCoefficients best = conf_rig.grains.coefficients;
   json params = json::array();
+  std::vector<std::string> not_identified;
   for (std::size_t k = 0; k < c.parameters.size(); ++k) {
     const ParameterRange& p = c.parameters[k];
-    FrictionCoefficients f = best;
-    const double span = p.hi - p.lo, se = id.std_error[k] * span;
+    FrictionCoefficients f = best, prior = c.rig.grains.coefficients;
+    const double span = p.hi - p.lo, se = id.std_error[k] * span, value = coefficient(f, p.name);
+    // A 95 % interval (± 2 standard errors) inside the range; the whole range where the profile
+    // does not identify the coefficient.
+    const json interval =
+        id.identified[k] ? json{std::max(p.lo, value - 2.0 * se), std::min(p.hi, value + 2.0 * se)}
+                         : json{p.lo, p.hi};
+    if (!id.identified[k]) not_identified.push_back(p.name);
     params.push_back({{"name", p.name},
                       {"range", {p.lo, p.hi}},
-                      {"best", coefficient(f, p.name)},
+                      {"value", value},
+                      {"prior", coefficient(prior, p.name)},
+                      {"identified", static_cast<bool>(id.identified[k])},
+                      {"interval", interval},
+                      {"effect_m", id.effect[k]},
+                      {"effect_noise_m", id.effect_noise[k]},
                       {"sensitivity_m_per_range", id.sensitivity[k]},
-                      {"std_error", std::isfinite(se) ? json(se) : json(nullptr)},
-                      {"pinned_down", static_cast<bool>(id.pinned[k])}});
+                      {"std_error", std::isfinite(se) ? json(se) : json(nullptr)}});
   }
   json corr = json::array();
   for (Eigen::Index k = 0; k < id.correlation.rows(); ++k) {
@@ -136,46 +155,49 @@ json calibrate_disc(const DiscCalibration& c, const std::string& out_dir, const 
                                                         : json(nullptr));
     corr.push_back(row);
   }
-  std::vector<std::string> not_pinned;
-  for (const auto& p : params)
-    if (!p["pinned_down"].get<bool>()) not_pinned.push_back(p["name"]);
-  const json out = {{"calibration", "disc"},
-                    {"config", c.file},
-                    {"measured", c.measured_path},
-                    {"material", c.rig.grains.material},
-                    {"material_file", c.rig.grains.material_file},
-                    {"best", coefficients_json(best)},
-                    {"error_m", best_error},
-                    {"best_is_confirmation", confirmed_best},
-                    {"confirmation",
-                     {{"coefficients", coefficients_json(conf_rig.grains.coefficients)},
-                      {"error_m", confirm_error},
-                      {"steady", confirm.steady},
-                      {"half_difference_m", confirm.half_difference},
-                      {"rise_m", profile_rise(confirm.mean)},
-                      {"wall_s", confirm_wall},
-                      {"folder", "confirmation"}}},
-                    {"measured_rise_m", profile_rise(c.measured)},
-                    {"parameters", params},
-                    {"correlation", corr},
-                    {"noise_sigma_m", id.sigma},
-                    {"surrogate_sigma_m", r.surrogate_sigma},
-                    {"not_pinned_down", not_pinned},
-                    {"runs", r.evaluations.size() + 1},
-                    {"samples", c.search.samples},
-                    {"refinements", c.search.refinements},
-                    {"seed", c.search.seed},
-                    {"workers", c.workers},
-                    {"grains", disc_tester_grain_count(c.rig)},
-                    {"wall_s", seconds_since(t0)}};
+  const json out = {
+      {"calibration", "disc"},
+      {"config", c.file},
+      {"measured", c.measured_path},
+      {"material", c.rig.grains.material},
+      {"material_file", c.rig.grains.material_file},
+      {"best", coefficients_json(best)},
+      {"error_m", confirm_error},
+      {"best_run",
+       {{"coefficients", coefficients_json(coefficients_at(c, r.evaluations[r.best].u))},
+        {"error_m", r.evaluations[r.best].error},
+        {"run", r.best}}},
+      {"confirmation",
+       {{"coefficients", coefficients_json(best)},
+        {"error_m", confirm_error},
+        {"steady", confirm.steady},
+        {"half_difference_m", confirm.half_difference},
+        {"rise_m", profile_rise(confirm.mean)},
+        {"wall_s", confirm_wall},
+        {"folder", "confirmation"}}},
+      {"measured_rise_m", profile_rise(c.measured)},
+      {"parameters", params},
+      {"correlation", corr},
+      {"noise_sigma_m", id.sigma},
+      {"cv_sigma_m", id.cv_sigma},
+      {"measurement_sigma_m", id.measurement_sigma},
+      {"surrogate_sigma_m", r.surrogate_sigma},
+      {"not_identified", not_identified},
+      {"runs", r.evaluations.size() + 1},
+      {"samples", c.search.samples},
+      {"refinements", c.search.refinements},
+      {"seed", c.search.seed},
+      {"workers", c.workers},
+      {"grains", disc_tester_grain_count(c.rig)},
+      {"wall_s", seconds_since(t0)}};
   write_file_atomically(out_dir + "/doe.csv", doe_csv(c, r, dem.wall));
   write_file_atomically(out_dir + "/confirmation_profile.csv", profile_csv(confirm.mean));
   std::ostringstream comment;
   comment << "Calibrated by chutewear calibrate disc " << c.file << " (docs/calibration.md)\n"
           << "against " << c.measured_path << ": profile error " << std::setprecision(3)
-          << 1e3 * best_error << " mm; not pinned down by the profile:";
-  for (const auto& n : not_pinned) comment << ' ' << n;
-  if (not_pinned.empty()) comment << " none";
+          << 1e3 * confirm_error << " mm; not identified by the profile (left at their prior):";
+  for (const auto& n : not_identified) comment << ' ' << n;
+  if (not_identified.empty()) comment << " none";
   comment << "\nPut these keys at the top of a case (without materials/interactions of its own).";
   write_file_atomically(out_dir + "/material.yaml", material_fragment(c.rig.grains.material, best,
                                                                       std::nullopt, comment.str()));

@@ -34,42 +34,62 @@ QuadraticSurrogate fit(const std::vector<Evaluation>& evals) {
   return QuadraticSurrogate(u, h);
 }
 
+// The surrogate's profile error over the free coordinates `dims` of a point `fixed`.
 struct Objective {
   const QuadraticSurrogate* surrogate;
   const Profile* measured;
+  std::vector<double> fixed;
+  std::vector<std::size_t> dims;
+  std::vector<double> full(const std::vector<double>& x) const {
+    std::vector<double> u = fixed;
+    for (std::size_t k = 0; k < dims.size(); ++k) u[dims[k]] = x[k];
+    return u;
+  }
 };
 
-double surrogate_error(const std::vector<double>& u, std::vector<double>&, void* data) {
+double surrogate_error(const std::vector<double>& x, std::vector<double>&, void* data) {
   const auto* o = static_cast<const Objective*>(data);
-  return profile_error(Profile{o->measured->r, o->surrogate->predict(u), {}}, *o->measured);
+  return profile_error(Profile{o->measured->r, o->surrogate->predict(o->full(x)), {}},
+                       *o->measured);
 }
 
-// The surrogate's local minimum from `start` (NLopt BOBYQA, Powell 2009; COBYLA in 1-D, where
-// BOBYQA's interpolation set is too small).
+// The surrogate's local minimum from `start` over the `free` coordinates (NLopt BOBYQA, Powell
+// 2009; COBYLA in 1-D, where BOBYQA's interpolation set is too small).
 std::vector<double> minimise(const QuadraticSurrogate& s, const Profile& measured,
-                             std::vector<double> start) {
-  const unsigned d = static_cast<unsigned>(start.size());
+                             std::vector<double> start, const std::vector<bool>& free) {
+  std::vector<std::size_t> dims;
+  for (std::size_t k = 0; k < start.size(); ++k)
+    if (free[k]) dims.push_back(k);
+  if (dims.empty()) return start;
+  const unsigned d = static_cast<unsigned>(dims.size());
   nlopt::opt opt(d == 1 ? nlopt::LN_COBYLA : nlopt::LN_BOBYQA, d);
   opt.set_lower_bounds(std::vector<double>(d, 0.0));
   opt.set_upper_bounds(std::vector<double>(d, 1.0));
-  Objective o{&s, &measured};
+  Objective o{&s, &measured, start, dims};
   opt.set_min_objective(surrogate_error, &o);
   opt.set_xtol_abs(1e-6);
   opt.set_maxeval(5000);
+  std::vector<double> x;
+  for (std::size_t k : dims) x.push_back(std::clamp(start[k], 0.0, 1.0));
   double value = 0.0;
   try {
-    opt.optimize(start, value);
+    opt.optimize(x, value);
   } catch (const nlopt::roundoff_limited&) {
     // The point reached is kept: the surrogate is flat to rounding there.
   }
-  return start;
+  return o.full(x);
+}
+
+std::vector<bool> all_free(std::size_t d) {
+  return std::vector<bool>(d, true);
 }
 
 }  // namespace
 
 std::vector<double> surrogate_optimum(const std::vector<Evaluation>& evaluations,
-                                      const Profile& measured, const std::vector<double>& start) {
-  return minimise(fit(evaluations), measured, start);
+                                      const Profile& measured, const std::vector<double>& start,
+                                      const std::vector<bool>& free) {
+  return minimise(fit(evaluations), measured, start, free);
 }
 
 Identifiability identifiability_at(const std::vector<Evaluation>& evals,
@@ -77,10 +97,13 @@ Identifiability identifiability_at(const std::vector<Evaluation>& evals,
   const QuadraticSurrogate s = fit(evals);
   const Eigen::MatrixXd j = s.jacobian(u);
   const Eigen::Index d = j.cols();
-  double meas = 0.0;
-  for (double v : measured.sigma) meas += v / static_cast<double>(measured.sigma.size());
+  const auto stations = static_cast<double>(j.rows());
+  constexpr double inf = std::numeric_limits<double>::infinity();
   Identifiability id;
-  id.sigma = std::sqrt(s.residual_sigma() * s.residual_sigma() + meas * meas);
+  for (double v : measured.sigma)
+    id.measurement_sigma += v / static_cast<double>(measured.sigma.size());
+  id.cv_sigma = s.loo_sigma();
+  id.sigma = std::hypot(id.cv_sigma, id.measurement_sigma);
   // Cov = σ² (JᵀJ)⁻¹ through the eigen-decomposition, so a direction the profile does not see
   // (eigenvalue ≈ 0) gives an infinite variance instead of a meaningless number.
   const Eigen::MatrixXd info = j.transpose() * j;
@@ -96,13 +119,25 @@ Identifiability identifiability_at(const std::vector<Evaluation>& evals,
       blind += v.cwiseAbs2();
   }
   cov *= id.sigma * id.sigma;
+  const bool noise_known = std::isfinite(id.sigma);
   id.correlation = Eigen::MatrixXd::Constant(d, d, std::numeric_limits<double>::quiet_NaN());
   for (Eigen::Index k = 0; k < d; ++k) {
-    id.sensitivity.push_back(j.col(k).norm() / std::sqrt(static_cast<double>(j.rows())));
-    const bool undetermined = blind(k) > 1e-6;
-    const double se = undetermined ? std::numeric_limits<double>::infinity() : std::sqrt(cov(k, k));
+    const auto kk = static_cast<std::size_t>(k);
+    id.sensitivity.push_back(j.col(k).norm() / std::sqrt(stations));
+    // The whole effect of u_k on the profile, and the error of that predicted difference.
+    std::vector<double> low = u, high = u;
+    low[kk] = 0.0;
+    high[kk] = 1.0;
+    const std::vector<double> h0 = s.predict(low), h1 = s.predict(high);
+    double sq = 0.0;
+    for (std::size_t i = 0; i < h0.size(); ++i) sq += (h1[i] - h0[i]) * (h1[i] - h0[i]);
+    id.effect.push_back(std::sqrt(sq / stations));
+    id.effect_noise.push_back(
+        std::hypot(id.cv_sigma * s.difference_error_factor(high, low), id.measurement_sigma));
+    const bool undetermined = blind(k) > 1e-6 || !noise_known;
+    const double se = undetermined ? inf : std::sqrt(cov(k, k));
     id.std_error.push_back(se);
-    id.pinned.push_back(2.0 * se <= 0.25);
+    id.identified.push_back(id.effect[kk] > 2.0 * id.effect_noise[kk] && 2.0 * se <= 0.5);
   }
   for (Eigen::Index k = 0; k < d; ++k)
     for (Eigen::Index l = 0; l < d; ++l)
@@ -131,7 +166,8 @@ SearchResult search_profile(const Profile& measured, int dims, const SearchSetti
     std::vector<std::vector<double>> candidates;
     for (std::size_t k = 0;
          k < order.size() && static_cast<int>(candidates.size()) < settings.batch; ++k) {
-      const std::vector<double> u = minimise(s, measured, out.evaluations[order[k]].u);
+      const std::vector<double> u = minimise(s, measured, out.evaluations[order[k]].u,
+                                             all_free(static_cast<std::size_t>(dims)));
       // 3. Distinct optima only (closer than 2 % of the range counts as the same point).
       const bool known = std::any_of(candidates.begin(), candidates.end(), [&](const auto& c) {
         double d2 = 0.0;

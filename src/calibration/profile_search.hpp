@@ -34,10 +34,21 @@ struct Evaluation {
 /// What the profile says about each parameter at the best point (unit-cube coordinates).
 struct Identifiability {
   std::vector<double> sensitivity;  ///< RMS over stations of ∂h/∂u_k [m per full range]
-  std::vector<double> std_error;    ///< of u_k from the Fisher information (∞: not determined)
-  std::vector<bool> pinned;     ///< 2 · std_error ≤ 0.25 (a 95 % interval ≤ ¼ range a side)
-  Eigen::MatrixXd correlation;  ///< of the estimates (NaN rows for undetermined ones)
-  double sigma = 0.0;           ///< m, the noise the information is scaled by
+  /// RMS over stations of h(u_k = 1) − h(u_k = 0), the others held at the point [m]: the
+  /// parameter's whole effect on the profile, from the surrogate.
+  std::vector<double> effect;
+  /// What that effect competes with [m]: √((σ_cv f_k)² + σ̄_meas²), f_k the design's error
+  /// factor of the predicted difference (QuadraticSurrogate::difference_error_factor).
+  std::vector<double> effect_noise;
+  std::vector<double> std_error;  ///< of u_k from the Fisher information (∞: not determined)
+  /// effect > 2 effect_noise (the profile tells the parameter's ends apart beyond the noise)
+  /// and 2 std_error ≤ 0.5 (its 95 % interval narrower than the range: not traded off
+  /// wholesale against another parameter).
+  std::vector<bool> identified;
+  Eigen::MatrixXd correlation;     ///< of the estimates (NaN rows for undetermined ones)
+  double cv_sigma = 0.0;           ///< m, the surrogate's leave-one-out prediction error σ_cv
+  double measurement_sigma = 0.0;  ///< m, σ̄_meas, the measured profile's mean sigma
+  double sigma = 0.0;  ///< m, √(σ_cv² + σ̄_meas²), the noise the information is scaled by
 };
 
 /// The search's outcome.
@@ -59,12 +70,15 @@ SearchResult search_profile(const Profile& measured, int dims, const SearchSetti
                             const BatchEvaluator& evaluate);
 
 /// The minimum of the profile error of a surrogate fitted to the evaluations, searched by NLopt
-/// from `start` (unit cube).
+/// from `start` (unit cube) over the coordinates marked `free` (the others stay at start's,
+/// which may lie outside the cube: a prior outside the searched range).
 std::vector<double> surrogate_optimum(const std::vector<Evaluation>& evaluations,
-                                      const Profile& measured, const std::vector<double>& start);
+                                      const Profile& measured, const std::vector<double>& start,
+                                      const std::vector<bool>& free);
 
 /// The sensitivity and identifiability at u from a surrogate fitted to the evaluations (public
-/// for tests): Fisher information F = Jᵀ J / σ², σ² = σ_fit² + σ̄_meas², Cov = F⁻¹.
+/// for tests): each parameter's effect against the noise, and the Fisher information
+/// F = Jᵀ J / σ², σ² = σ_cv² + σ̄_meas², Cov = F⁻¹ (docs/calibration.md).
 Identifiability identifiability_at(const std::vector<Evaluation>& evaluations,
                                    const std::vector<double>& u, const Profile& measured);
 

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "calibration/surrogate.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "core/error.hpp"
@@ -26,9 +28,26 @@ QuadraticSurrogate::QuadraticSurrogate(const std::vector<std::vector<double>>& u
       b(p, i) = heights[static_cast<std::size_t>(p)][static_cast<std::size_t>(i)];
   }
   coef_ = a.colPivHouseholderQr().solve(b);
-  const double ssr = (a * coef_ - b).squaredNorm();
+  const Eigen::MatrixXd residual = a * coef_ - b;
   const int dof = (n - terms) * stations;
-  residual_sigma_ = dof > 0 ? std::sqrt(ssr / dof) : 0.0;
+  residual_sigma_ = dof > 0 ? std::sqrt(residual.squaredNorm() / dof) : 0.0;
+  gram_inv_ = (a.transpose() * a).completeOrthogonalDecomposition().pseudoInverse();
+  double press = 0.0;
+  for (int p = 0; p < n; ++p) {
+    const double leverage = a.row(p) * gram_inv_ * a.row(p).transpose();
+    if (leverage > 1.0 - 1e-9) {
+      press = std::numeric_limits<double>::infinity();
+      break;
+    }
+    press += residual.row(p).squaredNorm() / ((1.0 - leverage) * (1.0 - leverage));
+  }
+  loo_sigma_ = std::sqrt(press / (static_cast<double>(n) * stations));
+}
+
+double QuadraticSurrogate::difference_error_factor(const std::vector<double>& a,
+                                                   const std::vector<double>& b) const {
+  const Eigen::VectorXd g = basis(a) - basis(b);
+  return std::sqrt(std::max(0.0, g.dot(gram_inv_ * g)));
 }
 
 Eigen::VectorXd QuadraticSurrogate::basis(const std::vector<double>& u) const {

@@ -63,12 +63,61 @@ TEST(Search, RecoversTheIdentifiableCoefficientsAndFlagsTheOthers) {
   EXPECT_NEAR(best.u[0], 0.3, 0.05);
   EXPECT_NEAR(best.u[2], 0.7, 0.05);
   const Identifiability& id = r.identifiability;
-  EXPECT_TRUE(id.pinned[0]);
-  EXPECT_TRUE(id.pinned[2]);
-  EXPECT_FALSE(id.pinned[1]) << "a 0.02 mm effect is at the noise: not determined";
-  EXPECT_FALSE(id.pinned[3]) << "no effect at all";
+  EXPECT_TRUE(id.identified[0]);
+  EXPECT_TRUE(id.identified[2]);
+  EXPECT_FALSE(id.identified[1]) << "a 0.02 mm effect is at the noise: not determined";
+  EXPECT_FALSE(id.identified[3]) << "no effect at all";
   EXPECT_GT(id.sensitivity[0], 20.0 * id.sensitivity[3]);  // u3: the noise only
   EXPECT_LT(best.error, 3.0 * kNoise);
+}
+
+// The bundled DEM example's situation (docs/calibration.md): ten stations, run-to-run scatter
+// of 0.29 mm, μs,pp moving the rise by 3.7 mm over its range, μr,pp and μs,pg by 1 mm, and
+// μr,pg (u3) doing nothing. The quadratic surrogate fits the scatter, so u3 shows a
+// "sensitivity" of 0.5–1.5 mm per range, and the local Fisher analysis with the fit's residual
+// called it pinned down in 12 of these 30 seeds (2 standard errors ≤ ¼ range). Its effect
+// against the leave-one-out noise stays below 2 in all 30 (at most 1.4; μs,pp: 2.5–5.5).
+const std::vector<double> kTenStations{0.005,  0.0075, 0.01,  0.0125, 0.015,
+                                       0.0175, 0.02,   0.025, 0.03,   0.035};
+constexpr double kRunScatter = 2.9e-4;  // m
+
+std::vector<double> dem_like(const std::vector<double>& u) {
+  std::vector<double> h;
+  for (double r : kTenStations) {
+    const double s = r / 0.035;
+    h.push_back(0.025 + 0.0037 * u[0] * s + 0.001 * u[1] * s * s + 0.001 * u[2] * (1.0 - s));
+  }
+  return h;
+}
+
+TEST(Search, AParameterWithoutEffectIsNotIdentifiedAtDemNoise) {
+  int strong = 0;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    const Profile measured{kTenStations, dem_like({0.3, 0.6, 0.7, 0.5}),
+                           std::vector<double>(kTenStations.size(), kNoise)};
+    std::mt19937_64 rng{seed};
+    const BatchEvaluator eval = [&rng](const auto& points) {
+      std::normal_distribution<double> scatter(0.0, kRunScatter);
+      std::vector<SteadyProfile> out;
+      for (const auto& u : points) {
+        SteadyProfile s;
+        s.mean = {kTenStations, dem_like(u), {}};
+        for (double& v : s.mean.h) v += scatter(rng);
+        out.push_back(s);
+      }
+      return out;
+    };
+    const Identifiability id =
+        search_profile(measured, 4, SearchSettings{16, 2, 2, seed}, eval).identifiability;
+    EXPECT_FALSE(id.identified[3]) << "seed " << seed << ": effect " << id.effect[3]
+                                   << " m against noise " << id.effect_noise[3] << " m";
+    // The leave-one-out error is a prediction error: at least the scatter's order (the fit's
+    // residual underestimates it by the √(1 − p/n) of the degrees of freedom used).
+    EXPECT_GT(id.cv_sigma, 0.8 * kRunScatter) << "seed " << seed;
+    strong += id.identified[0] ? 1 : 0;
+  }
+  // μs,pp's 3.7 mm (RMS over the stations ≈ 2.2 mm, ~9 × its noise) stands out in every seed.
+  EXPECT_EQ(strong, 30);
 }
 
 TEST(Search, SameSeedSameSearch) {

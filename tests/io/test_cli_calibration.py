@@ -102,6 +102,17 @@ class CalibrationCli(CalibrationFiles):
         self.assertEqual([p["name"] for p in j["parameters"]], ["mu_s_pg"])
         self.assertTrue(0.3 <= j["best"]["mu_s_pg"] <= 0.5)
         self.assertEqual(j["best"]["mu_s_pp"], 0.34)  # not searched: the rig's value
+        # The verdict: identified with an interval around the value inside the range, or left
+        # at its prior with the whole range as its interval.
+        p = j["parameters"][0]
+        self.assertEqual(p["value"], j["best"]["mu_s_pg"])
+        self.assertEqual(j["not_identified"], [] if p["identified"] else ["mu_s_pg"])
+        if p["identified"]:
+            self.assertTrue(0.3 <= p["interval"][0] <= p["value"] <= p["interval"][1] <= 0.5)
+        else:
+            self.assertEqual(p["value"], p["prior"])
+            self.assertEqual(p["interval"], [0.3, 0.5])
+        self.assertGreater(j["cv_sigma_m"], 0.0)
         with open(os.path.join(out, "doe.csv")) as f:
             rows = list(csv.DictReader(f))
         self.assertGreaterEqual(len(rows), 5)
@@ -171,7 +182,12 @@ class LabToChute(CalibrationFiles):
 
     def test_disc_then_wear_then_chute(self):
         disc_out, wear_out = os.path.join(self.d, "disc"), os.path.join(self.d, "wear")
-        cfg = self.write("disc.yaml", shortened_disc(self.disc))
+        # Priors unlike the presets' and the wear tester's own, so the chute shows where its
+        # values came from (an unidentified μs,pg stays at its prior 0.36).
+        disc, n = re.subn(r"coefficients: \{.*\}", "coefficients: {mu_s_pp: 0.37, mu_r_pp: "
+                          "0.011, mu_s_pg: 0.36, mu_r_pg: 0.017}", shortened_disc(self.disc))
+        self.assertEqual(n, 1)
+        cfg = self.write("disc.yaml", disc)
         r = run("calibrate", "disc", cfg, "--out", disc_out, "--quiet", timeout=600)
         self.assertEqual(r.returncode, 0, r.stderr)
         with open(WEAR) as f:
@@ -199,7 +215,7 @@ class LabToChute(CalibrationFiles):
         for k in ("mu_s_pp", "mu_r_pp", "mu_s_pg", "mu_r_pg"):
             self.assertAlmostEqual(wear["friction"][k] / best[k], 1.0, delta=5e-6, msg=k)
         self.assertEqual(wear["material_file"], os.path.join(self.d, "disc", "material.yaml"))
-        self.assertNotEqual(best["mu_s_pg"], 0.34)   # searched: not the preset's value
+        self.assertEqual(best["mu_s_pp"], 0.37)   # the disc's prior, not soybean's 0.34
         pairs = {tuple(x["materials"]): x for x in chute["inputs"]["interactions"]}
         bulk = "soybean-calibrated"
         pp, steel, belt = pairs[(bulk, bulk)], pairs[(bulk, "steel")], pairs[(bulk, "belt")]
