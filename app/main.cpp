@@ -81,6 +81,10 @@ int main(int argc, char** argv) {
   std::string check_path;
   CLI::App* check_cmd = cli.add_subcommand("check", "Validate a case file without running it");
   check_cmd->add_option("case", check_path, "case file (YAML)")->required();
+  bool check_expanded = false;
+  check_cmd->add_flag("--expanded", check_expanded,
+                      "print the case as it runs (a scenario's expansion, as case_expanded.yaml) "
+                      "instead of the summary line");
 
   std::string fem_path, fem_out;
   bool fem_quiet = false;
@@ -118,7 +122,7 @@ int main(int argc, char** argv) {
   try {
     if (*run_cmd) return run_command(run);
     if (*calibrate_cmd) return run_calibrate_command(*calibrate_cmd, calibrate);
-    if (*check_cmd) return check_command(check_path);
+    if (*check_cmd) return check_command(check_path, check_expanded);
     if (*fem_cmd) return run_fem_command(fem_path, fem_out, fem_quiet);
     if (*report_cmd) return run_report_command(report_dir, report_out, report_quiet);
     if (*sweep_cmd) return run_sweep_command(sweep);

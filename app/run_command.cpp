@@ -7,6 +7,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 
 #include "app/report_command.hpp"
@@ -92,13 +93,20 @@ int run_command(const RunArgs& args) {
   return 0;
 }
 
-int check_command(const std::string& case_path) {
+int check_command(const std::string& case_path, bool expanded) {
   const Case c = read_case(case_path);
   Diagnostics diag;
   const TimeStepChoice ts = choose_time_step(c, diag);
   // The chute's plate FEM, built as a run builds it: refuses a moving or curved chute and a
   // plate whose stiffness matrix is singular.
   if (c.chute) ChuteCoupling(c, ts.dt, "");
+  if (expanded) {
+    if (c.expanded.empty())
+      std::cout << std::ifstream(case_path).rdbuf();
+    else
+      std::cout << c.expanded;
+    return 0;
+  }
   std::cout << case_path << ": valid. " << c.world.particles.size() << " particles, "
             << c.world.bodies.size() << " clumps, " << c.world.walls.size() << " planes, "
             << c.world.meshes.size() << " meshes, " << c.factories.size() << " factories, "

@@ -22,7 +22,8 @@ struct RunArgs {
 /// Throws InputError for bad input before anything is written.
 int run_command(const RunArgs& args);
 
-/// Validates a case and prints what it contains; returns 0. Throws InputError if invalid.
-int check_command(const std::string& case_path);
+/// Validates a case and prints what it contains, or with `expanded` the case as it runs (a
+/// scenario's expansion, else the file); returns 0. Throws InputError if invalid.
+int check_command(const std::string& case_path, bool expanded);
 
 }  // namespace chutewear::app

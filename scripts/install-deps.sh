@@ -8,7 +8,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libyaml-cpp-dev libeigen3-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libsuitesparse-dev libopenblas0-pthread libnlopt-cxx-dev
-  python3 python3-vtk9 python3-numpy python3-matplotlib chromium
+  python3 python3-vtk9 python3-numpy python3-matplotlib python3-yaml chromium
   libopenmpi-dev openmpi-bin
 )
 # Peers used only by bench/ (not needed to build or test).

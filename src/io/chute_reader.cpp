@@ -56,8 +56,6 @@ void require_fem_memory(const YamlNode& node, const ChuteFemSpec& fem, const Mes
 // The wear_evolution block (docs/liner-life.md), after the rest of the chute block and the
 // particles and factories: the liner, the coupling and the particle radius are known.
 WearEvolution read_wear_evolution(const YamlNode& node, const ChuteSettings& s, const Case& c) {
-  node.allow_only({"acceleration", "max_step_over_radius", "allowance", "window", "start"});
-  WearEvolution w;
   if (s.fem.liner_thickness <= 0.0)
     node.fail("needs a liner (chute.liner.thickness > 0): the liner is what wears through");
   if (s.mode == CouplingMode::none)
@@ -68,31 +66,8 @@ WearEvolution read_wear_evolution(const YamlNode& node, const ChuteSettings& s, 
     node.fail(
         "cannot be combined with chute.steady_error: a wear-evolving run ends at "
         "wear-through, not at a steady wear rate");
-  if (const auto a = node.find("acceleration")) w.acceleration = a->positive();
-  if (const auto m = node.find("max_step_over_radius")) {
-    w.max_step_over_radius = m->positive();
-    m->check(w.max_step_over_radius <= 1.0,
-             "must be in (0, 1]: one update moves no vertex "
-             "by more than a particle radius");
-  }
-  w.allowance = s.fem.liner_thickness;
-  if (const auto a = node.find("allowance")) {
-    w.allowance = a->positive();
-    a->check(w.allowance <= s.fem.liner_thickness,
-             "must be at most the liner thickness " + number_text(s.fem.liner_thickness) + " m");
-  }
-  w.window = 2.0 * s.interval;
-  if (const auto v = node.find("window")) {
-    w.window = v->positive();
-    v->check(w.window >= s.interval && w.window <= c.end_time,
-             "must be between the coupling interval " + number_text(s.interval) +
-                 " s and end_time " + number_text(c.end_time) + " s");
-  }
-  w.start = s.steady_from >= 0.0 ? s.steady_from : 0.0;
-  if (const auto v = node.find("start")) {
-    w.start = v->non_negative();
-    v->check(w.start < c.end_time, "must be before end_time");
-  }
+  WearEvolution w = read_wear_evolution_keys(node, s.fem.liner_thickness, s.interval, c.end_time,
+                                             s.steady_from >= 0.0 ? s.steady_from : 0.0);
   double r = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < c.world.particles.size(); ++i)
     r = std::min(r, c.world.particles.radius[i]);
@@ -103,6 +78,38 @@ WearEvolution read_wear_evolution(const YamlNode& node, const ChuteSettings& s, 
 }
 
 }  // namespace
+
+WearEvolution read_wear_evolution_keys(const YamlNode& node, double liner_thickness,
+                                       double interval, double end_time, double default_start) {
+  node.allow_only({"acceleration", "max_step_over_radius", "allowance", "window", "start"});
+  WearEvolution w;
+  if (const auto a = node.find("acceleration")) w.acceleration = a->positive();
+  if (const auto m = node.find("max_step_over_radius")) {
+    w.max_step_over_radius = m->positive();
+    m->check(w.max_step_over_radius <= 1.0,
+             "must be in (0, 1]: one update moves no vertex "
+             "by more than a particle radius");
+  }
+  w.allowance = liner_thickness;
+  if (const auto a = node.find("allowance")) {
+    w.allowance = a->positive();
+    a->check(w.allowance <= liner_thickness,
+             "must be at most the liner thickness " + number_text(liner_thickness) + " m");
+  }
+  w.window = 2.0 * interval;
+  if (const auto v = node.find("window")) {
+    w.window = v->positive();
+    v->check(w.window >= interval && w.window <= end_time,
+             "must be between the coupling interval " + number_text(interval) + " s and end_time " +
+                 number_text(end_time) + " s");
+  }
+  w.start = default_start;
+  if (const auto v = node.find("start")) {
+    w.start = v->non_negative();
+    v->check(w.start < end_time, "must be before end_time");
+  }
+  return w;
+}
 
 void read_chute(const YamlNode& node, Case& c) {
   node.allow_only({"mesh", "plate", "liner", "supports", "elements", "coupling", "steady_from",

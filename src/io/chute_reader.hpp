@@ -12,4 +12,10 @@ namespace chutewear {
 /// naming the file, line, key and value.
 void read_chute(const YamlNode& node, Case& c);
 
+/// The keys of a chute.wear_evolution block (docs/liner-life.md), checked against the liner
+/// thickness, the coupling interval and end_time; `start` defaults to `default_start`, the
+/// particle radius is left 0. The case reader and the transfer_chute scenario share it.
+WearEvolution read_wear_evolution_keys(const YamlNode& node, double liner_thickness,
+                                       double interval, double end_time, double default_start);
+
 }  // namespace chutewear

@@ -8,6 +8,7 @@
 
 #include "dem/material_presets.hpp"
 #include "io/calibrated_material.hpp"
+#include "io/chute_reader.hpp"
 
 namespace chutewear {
 
@@ -22,6 +23,26 @@ bool is_plain_name(const std::string& s) {
   return !s.empty() && s != "." && s != ".." && std::all_of(s.begin(), s.end(), [](char ch) {
     return std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' || ch == '.';
   });
+}
+
+// chute.wear_evolution, once the liner, the coupling and end_time are read: the case's own
+// rules (io/chute_reader.hpp), and what the scenario's keys must be for it.
+void read_wear_evolution(const YamlNode& w, const YamlNode& chute, TransferChuteParams& p) {
+  if (p.liner_thickness <= 0.0)
+    w.fail("needs a liner (chute.liner_thickness > 0): the liner is what wears through");
+  if (p.coupling_mode == "none")
+    w.fail(
+        "needs coupling (coupling.mode one_way or two_way): the geometry is updated and the "
+        "FEM re-solved at coupling-interval ends");
+  if (chute.has("steady_error"))
+    w.fail(
+        "cannot be combined with chute.steady_error: a wear-evolving run ends at "
+        "wear-through, not at a steady wear rate");
+  p.wear_evolution =
+      read_wear_evolution_keys(w, p.liner_thickness, p.coupling_interval, p.end_time, -1.0);
+  for (const char* key : {"acceleration", "max_step_over_radius", "allowance", "window", "start"})
+    if (w.has(key)) p.wear_evolution_keys.emplace_back(key);
+  p.steady_error = 0.0;
 }
 
 void read_custom_material(const YamlNode& m, TransferChuteParams& p) {
@@ -209,7 +230,8 @@ TransferChuteParams read_transfer_chute_params(const YamlNode& root) {
   }
   if (const auto c = root.find("chute")) {
     c->allow_only({"angle", "drop_height", "length", "width", "triangle_size", "plate_thickness",
-                   "liner_thickness", "supports", "youngs_modulus", "steady_from", "steady_error"});
+                   "liner_thickness", "supports", "youngs_modulus", "steady_from", "steady_error",
+                   "wear_evolution"});
     if (const auto v = c->find("angle")) {
       p.chute_angle = v->positive();
       v->check(p.chute_angle < 80.0, "must be in (0, 80) degrees");
@@ -280,6 +302,8 @@ TransferChuteParams read_transfer_chute_params(const YamlNode& root) {
   }
   if (const auto v = root.find("coupling"); v && v->find("interval"))
     (*v)["interval"].check(p.coupling_interval <= p.end_time, "is longer than end_time");
+  if (const auto c = root.find("chute"))
+    if (const auto w = c->find("wear_evolution")) read_wear_evolution(*w, *c, p);
   return p;
 }
 

@@ -4,9 +4,11 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "io/case.hpp"
 #include "io/yaml_reader.hpp"
 
 namespace chutewear {
@@ -57,6 +59,11 @@ struct TransferChuteParams {
   double steady_error = 0.1;  ///< stop once the wear rate's relative standard error is below
   double youngs_modulus = 206e9;
   double hours_per_year = 6000.0;
+  /// chute.wear_evolution (docs/liner-life.md), checked against the liner, the coupling and
+  /// end_time; start < 0 when not given (the expansion writes chute.steady_from). With it,
+  /// steady_error is 0 (not written: a wear-evolving run ends at wear-through).
+  std::optional<WearEvolution> wear_evolution;
+  std::vector<std::string> wear_evolution_keys;  ///< the keys given, written out
 };
 
 /// Reads the scenario file's keys. Throws InputError "FILE:LINE: KEY: what, got VALUE".

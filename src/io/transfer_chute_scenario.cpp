@@ -294,7 +294,7 @@ YAML::Node chute_section(const TransferChuteParams& p, const Layout& g, const Ex
   c["liner"] = layer(p.liner_thickness, p.youngs_modulus);
   c["supports"] = p.supports;
   c["steady_from"] = yaml_number(g.steady_from);
-  c["steady_error"] = yaml_number(p.steady_error);
+  if (!p.wear_evolution) c["steady_error"] = yaml_number(p.steady_error);
   c["duty"] = yaml_flow_map();
   c["duty"]["hours_per_year"] = yaml_number(p.hours_per_year);
   c["duty"]["throughput"] = yaml_number(x.throughput);
@@ -305,6 +305,21 @@ YAML::Node chute_section(const TransferChuteParams& p, const Layout& g, const Ex
   c["coupling"]["interval"] = yaml_number(p.coupling_interval);
   c["coupling"]["tolerance"] = yaml_number(p.tolerance);
   c["coupling"]["max_iterations"] = p.max_iterations;
+  if (const auto& w = p.wear_evolution) {
+    // The keys given, and the first epoch's start always (default: steady_from, as the case's).
+    const auto given = [&](const char* key) {
+      return std::find(p.wear_evolution_keys.begin(), p.wear_evolution_keys.end(), key) !=
+             p.wear_evolution_keys.end();
+    };
+    YAML::Node e;
+    if (given("acceleration")) e["acceleration"] = yaml_number(w->acceleration);
+    if (given("max_step_over_radius"))
+      e["max_step_over_radius"] = yaml_number(w->max_step_over_radius);
+    if (given("allowance")) e["allowance"] = yaml_number(w->allowance);
+    if (given("window")) e["window"] = yaml_number(w->window);
+    e["start"] = yaml_number(w->start >= 0.0 ? w->start : g.steady_from);
+    c["wear_evolution"] = e;
+  }
   return c;
 }
 

@@ -2,12 +2,17 @@
 """The liner's life through the CLI (docs/liner-life.md): a wear-evolving run killed with
 SIGKILL in the middle of an epoch and resumed gives the same files as one uninterrupted run;
 bad wear_evolution input is exit 2, naming file, key and value, with nothing written; the
-bundled case is valid."""
+bundled case, a transfer_chute scenario with chute.wear_evolution, expands to the block (and
+no steady_error) and is valid; the scenario refuses bad wear_evolution values naming the
+user's file and key."""
 import os
 import tempfile
 import unittest
 
+import yaml
+
 from test_cli import HERE, assert_same_outputs, kill_when, run
+from test_cli_throughput import write_case
 
 ROOT = os.environ.get("CHUTEWEAR_ROOT", os.path.join(HERE, "..", ".."))
 SLIDE = os.path.join(HERE, "cases", "uniform_slide.yaml")
@@ -64,10 +69,55 @@ class BadInput(unittest.TestCase):
             self.assertFalse(os.path.exists(out))
 
 
+BUNDLED = os.path.join(ROOT, "cases", "liner-life", "case.yaml")
+
+
 class BundledCase(unittest.TestCase):
     def test_the_liner_life_case_is_valid(self):
-        r = run("check", os.path.join(ROOT, "cases", "liner-life", "case.yaml"))
+        r = run("check", BUNDLED)
         self.assertEqual(r.returncode, 0, r.stderr)
+
+    def test_the_scenario_passes_wear_evolution_through(self):
+        r = run("check", BUNDLED, "--expanded")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        chute = yaml.safe_load(r.stdout)["chute"]
+        # The keys given, and the first epoch's start: chute.steady_from when not given.
+        self.assertEqual(chute["wear_evolution"],
+                         {"window": 0.1, "max_step_over_radius": 0.25, "allowance": 0.01,
+                          "start": chute["steady_from"]})
+        self.assertNotIn("steady_error", chute, "exclusive with wear_evolution")
+
+
+class ScenarioBadInput(unittest.TestCase):
+    """The transfer_chute scenario checks chute.wear_evolution against the user's own file."""
+
+    def check_refused(self, old, new, *parts):
+        with open(BUNDLED) as f:
+            text = f.read()
+        self.assertIn(old, text)
+        with tempfile.TemporaryDirectory() as d:
+            r = run("check", write_case(d, text.replace(old, new), "my_chute.yaml"))
+            self.assertEqual(r.returncode, 2, r.stderr)
+            for part in ("my_chute.yaml:", *parts):
+                self.assertIn(part, r.stderr)
+            self.assertNotIn("expanded", r.stderr, "named in the user's file, not the expansion")
+
+    def test_an_allowance_above_the_liner(self):
+        self.check_refused("allowance: 0.010 ", "allowance: 0.012 ",
+                           "chute.wear_evolution.allowance", "liner thickness", "0.012")
+
+    def test_a_window_shorter_than_the_coupling_interval(self):
+        self.check_refused("window: 0.1 ", "window: 0.01 ", "chute.wear_evolution.window",
+                           "coupling interval", "0.01")
+
+    def test_steady_error_beside_it(self):
+        self.check_refused("  supports: clamped_edges\n",
+                           "  supports: clamped_edges\n  steady_error: 0.1\n",
+                           "chute.wear_evolution", "cannot be combined with chute.steady_error")
+
+    def test_no_coupling(self):
+        self.check_refused("mode: two_way", "mode: none", "chute.wear_evolution",
+                           "coupling.mode")
 
 
 if __name__ == "__main__":
