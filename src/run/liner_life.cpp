@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include "core/error.hpp"
 #include "io/json_units.hpp"
@@ -23,6 +24,27 @@ constexpr const char* kHeader =
 
 TriangleId tri(std::size_t t) {
   return TriangleId(static_cast<std::uint32_t>(t));
+}
+
+// Columns of kHeader the summary takes from the first and the last epoch's row.
+constexpr std::size_t kDisplacementColumn = 11, kVonMisesColumn = 12;
+
+// The first and the last data row of liner_life.csv as numbers (empty when it has none): the
+// rows of a resumed run are the uninterrupted run's, so the summary reads them from the file.
+std::pair<std::vector<double>, std::vector<double>> first_and_last_rows(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // the header
+  std::vector<double> first, last;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    std::vector<double> row;
+    std::stringstream fields(line);
+    for (std::string cell; std::getline(fields, cell, ',');) row.push_back(std::stod(cell));
+    if (first.empty()) first = row;
+    last = std::move(row);
+  }
+  return {first, last};
 }
 
 }  // namespace
@@ -206,6 +228,14 @@ nlohmann::json LinerLife::summary(const Case& c, Diagnostics& diag) const {
                                                {"at_hours_per_year", hours_per_year_}}
                               : nlohmann::json(nullptr);
   if (st.worn_through && naive > 0.0) j["life_over_naive"] = hours / naive;
+  // The plate over the life: the last coupling interval of the first and of the last epoch.
+  const auto [first, last] = first_and_last_rows(out_dir_ + "/liner_life.csv");
+  if (first.size() > kVonMisesColumn && last.size() > kVonMisesColumn) {
+    j["max_displacement"] = {{"first_epoch", with_unit(first[kDisplacementColumn], "m")},
+                             {"last_epoch", with_unit(last[kDisplacementColumn], "m")}};
+    j["max_von_mises"] = {{"first_epoch", with_unit(first[kVonMisesColumn], "Pa")},
+                          {"last_epoch", with_unit(last[kVonMisesColumn], "Pa")}};
+  }
   return j;
 }
 

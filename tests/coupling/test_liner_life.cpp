@@ -83,8 +83,10 @@ class TempDir {
   std::filesystem::path path_;
 };
 
-// (operating hours, deepest depth) per row of liner_life.csv.
-std::vector<std::pair<double, double>> life_curve(const std::filesystem::path& path) {
+// Columns a and b of each row of liner_life.csv: 4, 6 the life curve (operating hours,
+// deepest depth), 11, 12 the plate (max displacement, max von Mises).
+std::vector<std::pair<double, double>> csv_columns(const std::filesystem::path& path, std::size_t a,
+                                                   std::size_t b) {
   std::ifstream in(path);
   std::string line;
   std::getline(in, line);
@@ -96,7 +98,7 @@ std::vector<std::pair<double, double>> life_curve(const std::filesystem::path& p
     std::stringstream fields(line);
     for (std::string cell; std::getline(fields, cell, ',');) v.push_back(std::stod(cell));
     EXPECT_EQ(v.size(), 13u) << line;
-    if (v.size() == 13u) rows.emplace_back(v[4], v[6]);
+    if (v.size() == 13u) rows.emplace_back(v[a], v[b]);
   }
   return rows;
 }
@@ -132,13 +134,21 @@ TEST(LinerLife, UniformSlidingWearsThroughAtTheLinearAnswer) {
       w["removed_volume"]["value"].get<double>() / w["archard_volume"]["value"].get<double>(), 1.0,
       1e-12);
   // The life curve is the straight line depth = W p v t, row by row.
-  const auto curve = life_curve(dir.path() / "liner_life.csv");
+  const auto curve = csv_columns(dir.path() / "liner_life.csv", 4, 6);
   ASSERT_GE(curve.size(), 4u);  // 2 mm at ≤ 0.5 mm per update
   for (const auto& [hours, depth] : curve)
     EXPECT_NEAR(depth / (rate * hours * 3600.0), 1.0, 1e-6) << hours << " h";
   // The chute mesh was moved down by the allowance, everywhere.
   for (const Vec3& v : c.world.meshes[0].mesh().vertices()) EXPECT_NEAR(v.z, -kAllowance, 1e-9);
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "liner.pvd"));
+  // The plate over the life in the summary: the first and the last rows' values, exactly.
+  const auto plate = csv_columns(dir.path() / "liner_life.csv", 11, 12);
+  const auto &first = plate.front(), &last = plate.back();
+  EXPECT_EQ(w["max_displacement"]["first_epoch"]["value"].get<double>(), first.first);
+  EXPECT_EQ(w["max_displacement"]["last_epoch"]["value"].get<double>(), last.first);
+  EXPECT_EQ(w["max_von_mises"]["first_epoch"]["value"].get<double>(), first.second);
+  EXPECT_EQ(w["max_von_mises"]["last_epoch"]["value"].get<double>(), last.second);
+  EXPECT_GT(last.first, 0.0);  // the beads load the coupled plate
   test::record("life_over_linear_answer_minus_1", life / expected_hours - 1.0);
 }
 

@@ -222,6 +222,7 @@ class LinerLifeReport(unittest.TestCase):
             with open(os.path.join(d, "report", "index.html"), encoding="utf-8") as f:
                 body = re.search(r'<section id="liner-life">(.*?)</section>', f.read(), re.S)
             self.assertIn("30,000 operating hours", body.group(1))
+            self.assertIn("54.26 → 75 µm", body.group(1), "from summary.json")
             for name in ("liner_life.csv", "liner.pvd"):
                 self.assertIn(f"not in this run (no <code>{name}</code>)", body.group(1))
 

@@ -781,6 +781,18 @@ def read_liner_life(results):
     return table
 
 
+def plate_ends(node, life, column):
+    """(first, last) epoch's value of the plate: summary.json's {"first_epoch", "last_epoch"}
+    or, from an older run, the first and last rows of liner_life.csv; None when neither."""
+    if isinstance(node, dict):
+        first, last = (quantity_value(node.get(k)) for k in ("first_epoch", "last_epoch"))
+        if isinstance(first, (int, float)) and isinstance(last, (int, float)):
+            return float(first), float(last)
+    if life is not None and len(life["epoch"]) > 0:
+        return float(life[column][0]), float(life[column][-1])
+    return None
+
+
 def life_rows(evolution, life, frame):
     """Rows of the simulated-life table: the life, the naive estimate, where it wears through,
     the epochs, the structure at the start and end, the volume check."""
@@ -815,14 +827,16 @@ def life_rows(evolution, life, frame):
                  f"acceleration factors {format_power(factors.get('min', math.nan))} to "
                  f"{format_power(factors.get('max', math.nan))}; at most "
                  f"{quantity_html(evolution.get('max_step'))} per update"))
-    if life is not None and len(life["epoch"]) > 0:
-        for key, label, unit in (("max_displacement", "Max deformation", "m"),
-                                 ("max_von_mises", "Max von Mises stress", "Pa")):
-            first, last = float(life[key][0]), float(life[key][-1])
-            factor, name = display_unit(unit, max(abs(first), abs(last)))
-            rows.append((label, f"{format_number(first / factor)} → "
-                         f"{format_number(last / factor)} {html.escape(name)}",
-                         "first epoch → last epoch (liner_life.csv)"))
+    for key, label, unit in (("max_displacement", "Max deformation", "m"),
+                             ("max_von_mises", "Max von Mises stress", "Pa")):
+        ends = plate_ends(evolution.get(key), life, key)
+        if ends is None:
+            continue
+        first, last = ends
+        factor, name = display_unit(unit, max(abs(first), abs(last)))
+        rows.append((label, f"{format_number(first / factor)} → "
+                     f"{format_number(last / factor)} {html.escape(name)}",
+                     "first epoch → last epoch (the last coupling interval of each)"))
     rows.append(("Volume removed", quantity_html(evolution.get("removed_volume")),
                  f"from the mesh; Archard volume {quantity_html(evolution.get('archard_volume'))}"))
     return rows
