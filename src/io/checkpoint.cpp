@@ -17,7 +17,7 @@ namespace chutewear {
 namespace {
 
 constexpr char kMagic[8] = "CHWCKPT";
-constexpr std::uint32_t kVersion = 7;
+constexpr std::uint32_t kVersion = 8;
 
 // FNV-1a, 64 bits (Fowler, Noll & Vo; IETF draft-eastlake-fnv): each step h ← (h ⊕ byte) · p
 // is a bijection of h for a given byte, and a changed byte changes that step's result, so any
@@ -231,6 +231,8 @@ void fields(Archive& a, C& c) {
   a(k.ramp_t0);
   a(k.ramp_t1);
   a(k.impulse_at_start);
+  a(k.impulse_at_window_start);
+  a(k.window_start_time);
   a(k.passes);
   a(k.unconverged);
   a(k.max_displacement);

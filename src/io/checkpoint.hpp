@@ -49,10 +49,14 @@ struct CouplingState {
   std::vector<Vec3> ramp_from, ramp_to;  ///< chute vertex displacements of the pass [m]
   double ramp_t0 = 0.0, ramp_t1 = 0.0;   ///< s
   std::vector<Vec3> impulse_at_start;    ///< chute per-triangle ∫F dt at the interval start [N s]
-  std::uint64_t passes = 0;              ///< DEM passes run in all (≥ intervals)
-  std::uint64_t unconverged = 0;         ///< intervals accepted without converging
-  double max_displacement = 0.0;         ///< largest max |u| of the accepted intervals [m]
-  double max_von_mises = 0.0;            ///< largest max von Mises of them [Pa]
+  /// The same at the start of the wear rate's window (ChuteCoupling::mark_window_start), and
+  /// when it was taken [s]; −1 until then.
+  std::vector<Vec3> impulse_at_window_start;
+  double window_start_time = -1.0;
+  std::uint64_t passes = 0;       ///< DEM passes run in all (≥ intervals)
+  std::uint64_t unconverged = 0;  ///< intervals accepted without converging
+  double max_displacement = 0.0;  ///< largest max |u| of the accepted intervals [m]
+  double max_von_mises = 0.0;     ///< largest max von Mises of them [Pa]
   std::vector<std::pair<double, std::string>> fem_frames;  ///< the fem.pvd listing so far
   LinerLifeState liner;                                    ///< the worn chute (wear_evolution only)
 };

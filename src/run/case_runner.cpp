@@ -296,6 +296,7 @@ nlohmann::json run_in_folder(Case& c, const RunOptions& options, Diagnostics& di
         break;
       }
     }
+    if (c.chute && !coupled) coupling->mark_window_start(solver, 0.5 * dt);
     if (!coupled && row_written && steady_now(solver.time())) {
       stopped_steady = true;
       break;

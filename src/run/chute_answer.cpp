@@ -48,6 +48,37 @@ nlohmann::json rate_json(const RateEstimate& r, const ChuteDuty& duty, double th
   return j;
 }
 
+// A rate of the wear rate's window with its batch-means standard error.
+nlohmann::json rate_with_error(const RateEstimate& r, const char* unit) {
+  return {{"value", r.value}, {"std_error", r.std_error}, {"unit", unit}};
+}
+
+// The chute's pressures averaged from the wear rate's window start (the coupling's impulse
+// snapshot) to `now`: the whole plate's normal force over its area, and the largest triangle's.
+struct WindowPressures {
+  double duration = 0.0;                  ///< s; 0 when no snapshot was taken
+  double mean = 0.0, max_triangle = 0.0;  ///< Pa
+};
+
+WindowPressures window_pressures(const TriangleFields& f, const TriangleMesh& mesh,
+                                 const CouplingState& coupling, double now, const Vec3& normal) {
+  WindowPressures w;
+  if (coupling.window_start_time < 0.0 || coupling.impulse_at_window_start.size() != f.size())
+    return w;
+  w.duration = now - coupling.window_start_time;
+  if (w.duration <= 0.0) return {};
+  Vec3 total;
+  for (std::size_t t = 0; t < f.size(); ++t) {
+    const auto id = TriangleId(static_cast<std::uint32_t>(t));
+    const Vec3 force = (f.impulse[t] - coupling.impulse_at_window_start[t]) / w.duration;
+    total += force;
+    w.max_triangle =
+        std::max(w.max_triangle, traction(force, mesh.normal(id), mesh.area(id)).pressure);
+  }
+  w.mean = std::abs(dot(total, normal)) / mesh.total_area();
+  return w;
+}
+
 }  // namespace
 
 double wear_fit_start(const Case& c) {
@@ -72,14 +103,21 @@ nlohmann::json chute_answer(const Case& c, const Solver& solver, const std::stri
   const double area = wall.mesh().total_area();
   const WearRateFit fit = fit_chute_wear_rate(c, out_dir);
   const double throughput = throughput_of(c);
-  // Mean pressure: the run-averaged normal force over the chute area.
+  // Mean pressure: the normal force over the chute area, averaged over the wear rate's window
+  // (the steady flow), and over the whole run (which counts the time before the stream
+  // arrived: in the default case half the run).
   Vec3 n{};
   for (std::size_t t = 0; t < wall.mesh().num_triangles(); ++t) {
     const auto id = TriangleId(static_cast<std::uint32_t>(t));
     n += wall.mesh().area(id) * wall.mesh().normal(id);
   }
   n = n / norm(n);
-  const double mean_pressure = std::abs(dot(m.mean_force, n)) / area;
+  const double whole_run_pressure = std::abs(dot(m.mean_force, n)) / area;
+  const WindowPressures window =
+      window_pressures(solver.mesh_fields(s.mesh_index), wall.mesh(), coupling, solver.time(), n);
+  const bool windowed = window.duration > 0.0;
+  const double mean_pressure = windowed ? window.mean : whole_run_pressure;
+  const double max_mean_pressure = windowed ? window.max_triangle : m.max_mean_pressure;
   const double liner = s.fem.liner_thickness;
 
   if (!fit.steady) {
@@ -154,7 +192,11 @@ nlohmann::json chute_answer(const Case& c, const Solver& solver, const std::stri
           {"normal_energy", with_unit(m.normal_energy, "J")},
           {"tangential_energy", with_unit(m.tangential_energy, "J")},
           {"mean_pressure", with_unit(mean_pressure, "Pa")},
-          {"max_mean_pressure", with_unit(m.max_mean_pressure, "Pa")},
+          {"pressure_window", {windowed ? coupling.window_start_time : 0.0, solver.time()}},
+          {"whole_run_mean_pressure", with_unit(whole_run_pressure, "Pa")},
+          {"normal_power", rate_with_error(fit.normal_power, "W")},
+          {"tangential_power", rate_with_error(fit.tangential_power, "W")},
+          {"max_mean_pressure", with_unit(max_mean_pressure, "Pa")},
           {"peak_pressure", with_unit(m.peak_pressure, "Pa")},
           {"impacts", m.impacts},
           {"max_displacement", with_unit(coupling.max_displacement, "m")},

@@ -11,6 +11,7 @@
 #include "fem/fem_run.hpp"
 #include "io/json_units.hpp"
 #include "io/run_outputs.hpp"
+#include "run/chute_answer.hpp"
 
 namespace chutewear {
 
@@ -33,6 +34,7 @@ double max_norm(const std::vector<Vec3>& v) {
 ChuteCoupling::ChuteCoupling(const Case& c, double dt, const std::string& out_dir)
     : settings_(*c.chute),
       out_dir_(out_dir),
+      window_start_(wear_fit_start(c)),
       fem_(c.world.meshes[c.chute->mesh_index].mesh(), c.chute->fem, c.file),
       world_mesh_(fem_.world_mesh()),
       fem_pvd_(out_dir + "/fem.pvd") {
@@ -78,11 +80,20 @@ void ChuteCoupling::begin_interval(const Solver& solver) {
   state_.interval_start_step = solver.step_count();
   state_.iteration = 1;
   state_.impulse_at_start = f.impulse;
+  // The interval that starts nearest the window's start (interval starts drift from whole
+  // multiples of the interval by the rounding of its step count).
+  mark_window_start(solver, 0.5 * static_cast<double>(interval_steps_) * solver.settings().dt);
   // Before the first solve both are empty: the mesh keeps its rest shape.
   state_.ramp_from = state_.ramp_to;
   state_.ramp_to = settings_.mode == CouplingMode::two_way ? last_solution_ : state_.ramp_from;
   state_.ramp_t0 = solver.time();
   state_.ramp_t1 = solver.time() + static_cast<double>(interval_steps_) * solver.settings().dt;
+}
+
+void ChuteCoupling::mark_window_start(const Solver& solver, double within) {
+  if (state_.window_start_time >= 0.0 || solver.time() < window_start_ - within) return;
+  state_.impulse_at_window_start = solver.mesh_fields(settings_.mesh_index).impulse;
+  state_.window_start_time = solver.time();
 }
 
 void ChuteCoupling::start_pass(Solver& solver, World& world) const {

@@ -45,6 +45,12 @@ class ChuteCoupling {
   /// Opens the next interval at the solver's time: remembers the chute's impulses and sets
   /// the pass's deformation ramp (from where the mesh is to the last FEM displacement).
   void begin_interval(const Solver& solver);
+  /// Remembers the chute's per-triangle impulses the first time it is called at or after the
+  /// start of the wear rate's window (chute_answer.hpp, wear_fit_start) less `within` [s], so
+  /// that the answer's pressures average the steady flow only. begin_interval calls it with
+  /// half an interval (intervals restart from their start, so only an accepted state is kept);
+  /// a run without coupling intervals calls it after every step with half a step.
+  void mark_window_start(const Solver& solver, double within);
   /// Puts the pass's deformation on the chute mesh and re-lists the solver's mesh candidates
   /// (two-way only; call after begin_interval, next_iteration or a restore).
   void start_pass(Solver& solver, World& world) const;
@@ -78,6 +84,7 @@ class ChuteCoupling {
 
   const ChuteSettings& settings_;
   const std::string out_dir_;
+  double window_start_ = 0.0;  ///< s, the wear rate's window start
   std::uint64_t interval_steps_ = 1;
   std::uint64_t frame_every_ = 1;  // intervals per FEM frame: about one per particle frame
   ChuteFem fem_;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -59,14 +60,21 @@ WearRateFit fit_wear_rate(const std::string& out_dir, const std::string& mesh, d
   std::getline(in, line);
   std::vector<std::string> header;
   for (std::stringstream ss(line); std::getline(ss, line, ',');) header.push_back(line);
-  auto column = [&](const std::string& name) {
+  auto optional_column = [&](const std::string& name) -> std::optional<std::size_t> {
     const auto it = std::find(header.begin(), header.end(), name);
-    if (it == header.end()) throw RunError(path + ": no column " + name);
+    if (it == header.end()) return std::nullopt;
     return static_cast<std::size_t>(it - header.begin());
+  };
+  auto column = [&](const std::string& name) {
+    const auto c = optional_column(name);
+    if (!c) throw RunError(path + ": no column " + name);
+    return *c;
   };
   const std::size_t ct = column("time"), cd = column(mesh + ".max_wear_depth"),
                     cp = column(mesh + ".p95_wear_depth"), cv = column(mesh + ".wear_volume");
-  std::vector<double> t, max_depth, p95_depth, mean_depth;
+  const auto cn = optional_column(mesh + ".normal_energy");
+  const auto ctg = optional_column(mesh + ".tangential_energy");
+  std::vector<double> t, max_depth, p95_depth, mean_depth, normal, tangential;
   while (std::getline(in, line)) {
     std::vector<double> row;
     for (std::stringstream ss(line); std::getline(ss, line, ',');)
@@ -76,6 +84,8 @@ WearRateFit fit_wear_rate(const std::string& out_dir, const std::string& mesh, d
     max_depth.push_back(row[cd]);
     p95_depth.push_back(row[cp]);
     mean_depth.push_back(row[cv] / area);
+    normal.push_back(cn ? row[*cn] : 0.0);
+    tangential.push_back(ctg ? row[*ctg] : 0.0);
   }
   WearRateFit fit;
   fit.rows = t.size();
@@ -93,6 +103,8 @@ WearRateFit fit_wear_rate(const std::string& out_dir, const std::string& mesh, d
   fit.max_depth = deepest.rate;
   fit.p95_depth = p95.rate;
   fit.mean_depth = mean.rate;
+  fit.normal_power = batch_rates(t, normal, cut).rate;
+  fit.tangential_power = batch_rates(t, tangential, cut).rate;
   auto no_trend = [](const BatchRates& b) {
     return std::abs(b.second_half - b.first_half) <= 2.0 * b.half_sd;
   };

@@ -29,6 +29,8 @@ const std::pair<const char*, const char*> kColumns[] = {
     {"chute.mean_wear_rate", "/chute/mean_wear_rate/value"},
     {"chute.normal_energy", "/chute/normal_energy/value"},
     {"chute.tangential_energy", "/chute/tangential_energy/value"},
+    {"chute.normal_power", "/chute/normal_power/value"},
+    {"chute.tangential_power", "/chute/tangential_power/value"},
     {"chute.mean_pressure", "/chute/mean_pressure/value"},
     {"chute.max_mean_pressure", "/chute/max_mean_pressure/value"},
     {"chute.peak_pressure", "/chute/peak_pressure/value"},

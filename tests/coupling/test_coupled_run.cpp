@@ -222,6 +222,23 @@ TEST(CoupledRun, StaticBedLoadsTheChuteWithItsWeight) {
   expect_weight_carried(run("two_way", kSoftPlate), "soft");
 }
 
+// The answer's pressures average the wear rate's window only (from 0.5 × end_time = 0.25 s
+// without steady_from): the beads rest there, so the plate's mean pressure is their weight over
+// the 0.04 m² plate (the bound as in expect_weight_carried) and the window starts at the
+// coupling interval that starts nearest 0.25 s (round(0.05 s / Δt) steps each).
+TEST(CoupledRun, AnswerPressuresAverageTheWearRateWindow) {
+  const Outcome o = run("two_way", kStiffPlate);
+  const nlohmann::json& chute = o.summary["chute"];
+  EXPECT_NEAR(chute["pressure_window"][0].get<double>(), 0.25, 1e-3);
+  EXPECT_NEAR(chute["pressure_window"][1].get<double>(), 0.5, 1e-3);
+  const double p = chute["mean_pressure"]["value"].get<double>();
+  EXPECT_NEAR(p / (o.weight / 0.04), 1.0, 0.02);
+  // A resting bed stores no more energy: the window's normal power is that of the beads'
+  // micro-motion, far below one bead's weight times 1 mm/s.
+  EXPECT_LT(chute["normal_power"]["value"].get<double>(), 1e-3 * o.weight / 196.0);
+  test::record("window_mean_pressure_over_weight_minus_1", p / (o.weight / 0.04) - 1.0);
+}
+
 TEST(CoupledRun, SoftPlateSagsUnderTheBedAndConverges) {
   const Outcome one = run("one_way", kSoftPlate), two = run("two_way", kSoftPlate);
   ASSERT_EQ(two.rows.size(), 10u);

@@ -90,6 +90,18 @@ class RealThroughput(unittest.TestCase):
         removed = (float(last[-1]["removed_mass"]) - float(last[0]["removed_mass"])) / span
         self.assertAlmostEqual(removed, q, delta=0.1 * q)
 
+    def test_pressures_average_the_steady_window(self):
+        """The answer's mean pressure averages the wear rate's window (from steady_from, the
+        stream on the chute), not the whole run, of which the stream's approach is a large
+        part: it must exceed the whole run's mean; the whole run's is kept beside it."""
+        chute = self.summary["chute"]
+        window = chute["pressure_window"]
+        self.assertAlmostEqual(window[0], chute["wear_rate"]["window"][0], delta=0.05)
+        self.assertAlmostEqual(window[1], self.summary["simulated_time"]["value"], delta=1e-6)
+        self.assertGreater(chute["mean_pressure"]["value"],
+                           1.2 * chute["whole_run_mean_pressure"]["value"])
+        self.assertGreater(chute["normal_power"]["value"], 0.0)
+
     def test_answer_in_the_units_of_the_trade(self):
         c = self.summary["chute"]
         hours = c["duty"]["hours_per_year"]

@@ -97,5 +97,28 @@ TEST(WearRateFit, TooFewBatchesAreNotSteady) {
   EXPECT_FALSE(fit.steady);
 }
 
+TEST(WearRateFit, EnergyRatesCountTheWindowOnly) {
+  // The energies grow at 5 and 7 W after a burst of 100 J at t = 0.5 s, before the window from
+  // t = 1 s: the rates are 5 and 7 W exactly, with no spread between batches.
+  const fs::path dir = fs::temp_directory_path() / "chutewear_fit_energies";
+  fs::create_directories(dir);
+  {
+    std::ofstream f(dir / "timeseries.csv");
+    f << "time,step,chute.wear_volume,chute.max_wear_depth,chute.p95_wear_depth,"
+         "chute.normal_energy,chute.tangential_energy\n";
+    f.precision(17);
+    for (int i = 0; i <= 100; ++i) {
+      const double t = 0.02 * i, e = t >= 0.5 ? 100.0 : 0.0;
+      f << t << ',' << i << ',' << 2e-9 * t << ',' << 4e-9 * t << ',' << 2e-9 * t << ','
+        << e + 5.0 * t << ',' << e + 7.0 * t << '\n';
+    }
+  }
+  const WearRateFit fit = fit_wear_rate(dir.string(), "chute", 2.0, 1.0, 0.1);
+  EXPECT_NEAR(fit.normal_power.value, 5.0, 1e-9);
+  EXPECT_NEAR(fit.tangential_power.value, 7.0, 1e-9);
+  EXPECT_NEAR(fit.normal_power.std_error, 0.0, 1e-9);
+  EXPECT_NEAR(fit.max_depth.value, 4e-9, 1e-18);
+}
+
 }  // namespace
 }  // namespace chutewear

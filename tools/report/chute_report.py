@@ -631,6 +631,13 @@ def answer_rows(wear, duty):
     return rows
 
 
+def window_note(window):
+    """Over which time a mean pressure is averaged (summary chute.pressure_window)."""
+    if isinstance(window, list) and len(window) == 2:
+        return f"averaged over t = {window[0]:.3g}–{window[1]:.3g} s"
+    return "averaged over the run"
+
+
 def answer_section(summary):
     """The headline: the chute's wear in mm per year at the duty, and the liner life."""
     chute = chute_numbers(summary)
@@ -674,9 +681,10 @@ def key_numbers_section(summary):
         ("Liner life", life, life_note),
         ("Normal cumulative energy", quantity_html(chute.get("normal_energy")), ""),
         ("Tangential cumulative energy", quantity_html(chute.get("tangential_energy")), ""),
-        ("Mean pressure", quantity_html(chute.get("mean_pressure")), "over the chute"),
+        ("Mean pressure", quantity_html(chute.get("mean_pressure")),
+         "over the chute, " + window_note(chute.get("pressure_window"))),
         ("Max mean pressure", quantity_html(chute.get("max_mean_pressure")),
-         "largest run-mean pressure of a triangle"),
+         "largest mean pressure of a triangle, " + window_note(chute.get("pressure_window"))),
         ("Peak pressure", quantity_html(chute.get("peak_pressure")),
          "largest one-step pressure of a triangle"),
         ("Max deformation (displacement)", quantity_html(chute.get("max_displacement")), ""),
