@@ -76,6 +76,13 @@ void Solver::rebuild_neighbors() {
     for (std::ptrdiff_t i = 0; i < n; ++i) v2 = std::max(v2, norm2(p.v[i]));
     state_.skin = adaptive_skin(settings_, std::sqrt(v2));
   }
+  // The merge below reads only the old rows and their state: the transpose, the build
+  // positions and the shares (rewritten for every touching pair before they are read) go
+  // first, so that they do not coexist with the new list (lower peak memory).
+  std::vector<PartnerShare>().swap(state_.pair_share);
+  std::vector<std::uint32_t>().swap(list_.in_start);
+  std::vector<std::uint32_t>().swap(list_.in_pair);
+  std::vector<Vec3>().swap(list_.x_at_build);
   NeighborList fresh;
   build_neighbor_list(p.x, p.radius, state_.skin, fresh, p.body);
   // Carry the history of pairs present in both lists over (rows are sorted by partner, so a
@@ -100,25 +107,39 @@ void Solver::rebuild_neighbors() {
   list_ = std::move(fresh);
   state_.pair_history = std::move(history);
   state_.pair_touching = std::move(touching);
-  // Shares are rewritten for every touching pair before they are read: drop the old ones first
-  // instead of copying them into a grown array (lower peak memory).
-  std::vector<PartnerShare>().swap(state_.pair_share);
   state_.pair_share.resize(list_.pair_count());
   ++state_.rebuilds;
 }
 
 void Solver::renumber_wall_state(const std::vector<std::int64_t>& new_index, std::size_t n_new) {
+  // The map keeps the order of the spheres, so every slot moves within the same arrays: forward
+  // when the blocks shrink (a slot only moves down), backward when they grow (only up).
   const std::size_t n_old = new_index.size(), walls = world_.walls.size();
-  std::vector<std::uint8_t> touching(walls * n_new, 0);
-  std::vector<ContactHistory> history(walls * n_new);
-  for (std::size_t w = 0; w < walls; ++w)
-    for (std::size_t i = 0; i < n_old; ++i)
-      if (new_index[i] >= 0) {
-        touching[w * n_new + new_index[i]] = state_.wall_touching[w * n_old + i];
-        history[w * n_new + new_index[i]] = state_.wall_history[w * n_old + i];
-      }
-  state_.wall_touching = std::move(touching);
-  state_.wall_history = std::move(history);
+  std::vector<std::uint8_t>& touching = state_.wall_touching;
+  std::vector<ContactHistory>& history = state_.wall_history;
+  const auto move = [&](std::size_t w, std::size_t i) {
+    if (new_index[i] < 0) return;
+    const std::size_t from = w * n_old + i;
+    const std::size_t to = w * n_new + static_cast<std::size_t>(new_index[i]);
+    touching[to] = touching[from];
+    history[to] = history[from];
+  };
+  if (n_new <= n_old) {
+    for (std::size_t w = 0; w < walls; ++w)
+      for (std::size_t i = 0; i < n_old; ++i) move(w, i);
+    touching.resize(walls * n_new);
+    history.resize(walls * n_new);
+    return;
+  }
+  touching.resize(walls * n_new);
+  history.resize(walls * n_new);
+  for (std::size_t w = walls; w-- > 0;) {
+    for (std::size_t i = n_old; i-- > 0;) move(w, i);
+    // The newcomers (new_index is the identity here) start without contact.
+    std::fill(touching.begin() + w * n_new + n_old, touching.begin() + (w + 1) * n_new, 0);
+    std::fill(history.begin() + w * n_new + n_old, history.begin() + (w + 1) * n_new,
+              ContactHistory{});
+  }
 }
 
 void Solver::on_particles_added() {

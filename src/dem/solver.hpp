@@ -126,8 +126,10 @@ class Solver {
   /// (a pair whose ends swap gets its history negated), the wall and mesh contact state.
   void sort_particles();
   bool sort_due() const;
-  /// Re-lays the plane-wall arrays ([w · n + i]) for a new particle numbering: new_index[i] of
-  /// each old particle, or −1 when deleted; `n_new` particles afterwards, new ones empty.
+  /// Re-lays the plane-wall arrays ([w · n + i]) in place for a new particle numbering that
+  /// keeps the spheres' order: new_index[i] of each old particle, or −1 when deleted; `n_new`
+  /// particles afterwards. When n_new > n_old the map is the identity and the newcomers
+  /// (appended) start without contact.
   void renumber_wall_state(const std::vector<std::int64_t>& new_index, std::size_t n_new);
   /// Lists the mesh triangles near each particle for the meshes posed at `time`, keeping the
   /// history of candidates present before and after.

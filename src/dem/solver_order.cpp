@@ -2,7 +2,9 @@
 // The solver's side of the spatial sort (spatial_order.hpp): when it is due, and how the
 // contact state it keeps per sphere follows the new numbering.
 #include <algorithm>
+#include <span>
 
+#include "dem/permute_in_place.hpp"
 #include "dem/solver.hpp"
 #include "dem/spatial_order.hpp"
 
@@ -23,13 +25,24 @@ void Solver::sort_particles() {
   apply_order(order, p, world_.bodies);
   const std::vector<std::uint32_t>& new_of_old = order.new_of_old;
 
-  std::vector<std::int64_t> new_index(new_of_old.begin(), new_of_old.end());
-  renumber_wall_state(new_index, n);
+  // Every wall's block [w · n, (w + 1) · n) of the plane-wall state, in place.
+  std::vector<bool> done;
+  const auto old_sphere = [&](std::size_t s) { return order.old_of_new[s]; };
+  for (std::size_t w = 0; w < world_.walls.size(); ++w) {
+    permute_in_place(std::span(state_.wall_touching).subspan(w * n, n), old_sphere, done);
+    permute_in_place(std::span(state_.wall_history).subspan(w * n, n), old_sphere, done);
+  }
 
   // The pair list in the new numbering, for the merge of the rebuild that follows: a pair
   // (i, j) becomes (min, max) of its new indices; when its ends swap, the history is seen from
   // the other sphere, where the tangential and rolling springs point the other way (the
-  // relative velocity i − j and the normal change sign, PHYSICS.md A4–A5).
+  // relative velocity i − j and the normal change sign, PHYSICS.md A4–A5). The pairs are only
+  // renumbered, so the pair arrays are permuted in place; the shares, the transpose and the
+  // build positions are rewritten by the rebuild and dropped first.
+  std::vector<PartnerShare>().swap(state_.pair_share);
+  std::vector<std::uint32_t>().swap(list_.in_start);
+  std::vector<std::uint32_t>().swap(list_.in_pair);
+  std::vector<Vec3>().swap(list_.x_at_build);
   if (!list_.row_start.empty()) {
     struct Entry {
       std::uint32_t partner;
@@ -42,58 +55,49 @@ void Solver::sort_particles() {
         ++start[std::min(new_of_old[i], new_of_old[list_.partner[k]]) + 1];
     for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
     std::vector<Entry> entry(list_.pair_count());
-    std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
+    {
+      std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
+          const std::uint32_t a = new_of_old[i], b = new_of_old[list_.partner[k]];
+          entry[next[std::min(a, b)]++] = {std::max(a, b), k, a > b};
+        }
+    }
     for (std::size_t i = 0; i < n; ++i)
-      for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
-        const std::uint32_t a = new_of_old[i], b = new_of_old[list_.partner[k]];
-        entry[next[std::min(a, b)]++] = {std::max(a, b), k, a > b};
-      }
-    NeighborList renumbered;
-    renumbered.row_start = start;
-    renumbered.partner.resize(entry.size());
-    std::vector<ContactHistory> history(entry.size());
-    std::vector<std::uint8_t> touching(entry.size());
-    for (std::size_t i = 0; i < n; ++i) {
       std::sort(entry.begin() + start[i], entry.begin() + start[i + 1],
                 [](const Entry& x, const Entry& y) { return x.partner < y.partner; });
-      for (std::uint32_t s = start[i]; s < start[i + 1]; ++s) {
-        const Entry& e = entry[s];
-        const ContactHistory& h = state_.pair_history[e.pair];
-        renumbered.partner[s] = e.partner;
-        history[s] = e.swapped ? ContactHistory{-h.shear, -h.rolling} : h;
-        touching[s] = state_.pair_touching[e.pair];
+    list_.row_start = std::move(start);
+    for (std::size_t s = 0; s < entry.size(); ++s) list_.partner[s] = entry[s].partner;
+    const auto old_pair = [&](std::size_t s) { return entry[s].pair; };
+    permute_in_place(std::span(state_.pair_history), old_pair, done);
+    permute_in_place(std::span(state_.pair_touching), old_pair, done);
+    for (std::size_t s = 0; s < entry.size(); ++s)
+      if (entry[s].swapped) {
+        ContactHistory& h = state_.pair_history[s];
+        h = ContactHistory{-h.shear, -h.rolling};
       }
-    }
-    list_ = std::move(renumbered);
-    state_.pair_history = std::move(history);
-    state_.pair_touching = std::move(touching);
   }
 
-  // Mesh candidates: each sphere's row moves with it (rows stay sorted by triangle).
+  // Mesh candidates: each sphere's row moves with it (rows stay sorted by triangle), a
+  // permutation of the candidates applied in place.
   if (!state_.mesh_candidates.row_start.empty()) {
-    const MeshCandidates& c = state_.mesh_candidates;
-    MeshCandidates moved;
-    moved.row_start.assign(1, 0);
-    moved.ref.reserve(c.size());
-    std::vector<ContactHistory> history;
-    std::vector<std::uint8_t> touching;
-    history.reserve(c.size());
-    touching.reserve(c.size());
-    std::vector<Vec3> x_at_build(n);
+    MeshCandidates& c = state_.mesh_candidates;
+    std::vector<std::uint32_t> old_candidate;  // of each new candidate
+    old_candidate.reserve(c.size());
+    std::vector<std::uint32_t> row_start(1, 0);
+    row_start.reserve(n + 1);
     for (std::size_t s = 0; s < n; ++s) {
       const std::uint32_t i = order.old_of_new[s];
-      for (std::uint32_t k = c.row_start[i]; k < c.row_start[i + 1]; ++k) {
-        moved.ref.push_back(c.ref[k]);
-        history.push_back(state_.mesh_history[k]);
-        touching.push_back(state_.mesh_touching[k]);
-      }
-      moved.row_start.push_back(static_cast<std::uint32_t>(moved.ref.size()));
-      x_at_build[s] = state_.mesh_x_at_build[i];
+      for (std::uint32_t k = c.row_start[i]; k < c.row_start[i + 1]; ++k)
+        old_candidate.push_back(k);
+      row_start.push_back(static_cast<std::uint32_t>(old_candidate.size()));
     }
-    state_.mesh_candidates = std::move(moved);
-    state_.mesh_history = std::move(history);
-    state_.mesh_touching = std::move(touching);
-    state_.mesh_x_at_build = std::move(x_at_build);
+    c.row_start = std::move(row_start);
+    const auto old_of = [&](std::size_t s) { return old_candidate[s]; };
+    permute_in_place(std::span(c.ref), old_of, done);
+    permute_in_place(std::span(state_.mesh_history), old_of, done);
+    permute_in_place(std::span(state_.mesh_touching), old_of, done);
+    permute_in_place(std::span(state_.mesh_x_at_build), old_sphere, done);
     index_candidates_by_triangle();
   }
 }

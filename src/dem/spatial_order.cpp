@@ -6,6 +6,8 @@
 #include <limits>
 #include <utility>
 
+#include "dem/permute_in_place.hpp"
+
 namespace chutewear {
 namespace {
 
@@ -22,9 +24,9 @@ std::uint64_t spread_bits(std::uint32_t v) {
 
 template <class T>
 void gather(std::vector<T>& v, const std::vector<std::uint32_t>& old_of_new) {
-  std::vector<T> out(old_of_new.size());
-  for (std::size_t s = 0; s < old_of_new.size(); ++s) out[s] = v[old_of_new[s]];
-  v = std::move(out);
+  thread_local std::vector<bool> done;
+  permute_in_place(
+      std::span<T>(v), [&](std::size_t s) { return old_of_new[s]; }, done);
 }
 
 }  // namespace
