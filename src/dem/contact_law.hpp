@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 #include <variant>
 
 #include "core/vec3.hpp"
@@ -35,6 +36,13 @@ struct ContactFrame {
 struct ContactHistory {
   Vec3 shear;    ///< accumulated tangential displacement ξt [m] (Mindlin spring)
   Vec3 rolling;  ///< EPSD spring torque [N·m]
+};
+
+/// The same springs where they are stored (ContactSprings' arrays, dem/contact_springs.hpp):
+/// the contact law updates them in place. Every History below is either type.
+struct ContactHistoryRef {
+  Vec3& shear;
+  Vec3& rolling;
 };
 
 /// Forces and torques of one contact, and the quantities wall accumulators need.
@@ -77,8 +85,10 @@ struct ContactOptions {
 struct NoRolling {
   static constexpr bool needs_inertia = false;
   static constexpr bool needs_spin_axis = false;
-  void apply(const ContactFrame&, const PairCoefficients&, double, double, double, double,
-             ContactHistory&, ContactResult&) const {}
+  static constexpr bool has_spring = false;  ///< keeps ContactHistory::rolling
+  template <class History>
+  void apply(const ContactFrame&, const PairCoefficients&, double, double, double, double, History&,
+             ContactResult&) const {}
 };
 
 /// EDEM "standard" rolling friction, a constant directional torque (Sakaguchi et al. 1993):
@@ -88,8 +98,10 @@ struct NoRolling {
 struct ConstantTorqueRolling {
   static constexpr bool needs_inertia = false;
   static constexpr bool needs_spin_axis = true;  // the caller fills spin_axis_i/j once per body
+  static constexpr bool has_spring = false;
+  template <class History>
   void apply(const ContactFrame& c, const PairCoefficients& p, double fn_elastic, double, double,
-             double, ContactHistory&, ContactResult& r) const {
+             double, History&, ContactResult& r) const {
     const double magnitude = p.mu_r * fn_elastic;
     r.torque_i -= (magnitude * c.lever_i) * c.spin_axis_i;
     r.torque_j -= (magnitude * c.lever_j) * c.spin_axis_j;
@@ -103,9 +115,11 @@ struct ConstantTorqueRolling {
 struct EpsdRolling {
   static constexpr bool needs_inertia = true;
   static constexpr bool needs_spin_axis = false;
+  static constexpr bool has_spring = true;
   double damping_ratio = 0.3;  ///< η_r, dimensionless
+  template <class History>
   void apply(const ContactFrame& c, const PairCoefficients& p, double, double fn_compressive,
-             double kn_secant, double dt, ContactHistory& h, ContactResult& r) const {
+             double kn_secant, double dt, History& h, ContactResult& r) const {
     const Vec3 w_rel = c.omega_i - c.omega_j;
     const Vec3 w_t = w_rel - dot(w_rel, c.n) * c.n;
     h.rolling -= dot(h.rolling, c.n) * c.n;  // keep the spring in the tangent plane
@@ -128,6 +142,11 @@ struct EpsdRolling {
 /// The closed set of rolling models, chosen once per force loop (STYLE.md §7.2).
 using RollingModel = std::variant<NoRolling, ConstantTorqueRolling, EpsdRolling>;
 
+/// True when the model keeps a rolling spring in ContactHistory::rolling.
+inline bool has_rolling_spring(const RollingModel& model) {
+  return std::visit([](const auto& m) { return std::decay_t<decltype(m)>::has_spring; }, model);
+}
+
 namespace detail {
 inline constexpr double kSqrtFiveSixths = 0.91287092917527685576;  // √(5/6)
 }
@@ -141,12 +160,12 @@ inline constexpr double kSqrtFiveSixths = 0.91287092917527685576;  // √(5/6)
 /// at the limit the spring is reset to −Ft/St (PHYSICS.md A4). ξt is rotated into the current
 /// tangent plane keeping its length (LAMMPS' choice; plain projection would silently shrink it as
 /// the contact rolls).
-template <class Rolling>
+template <class Rolling, class History>
 [[gnu::always_inline]] inline ContactResult evaluate_contact(const ContactFrame& c,
                                                              const PairCoefficients& p,
                                                              const ContactOptions& opt,
                                                              const Rolling& rolling, double dt,
-                                                             ContactHistory& h) {
+                                                             History& h) {
   ContactResult r;
   const double sqrt_rd = std::sqrt(c.r_eff * c.overlap);
   const double kn_secant = (4.0 / 3.0) * p.e_eff * sqrt_rd;

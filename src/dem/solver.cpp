@@ -25,8 +25,11 @@ double adaptive_skin(const SolverSettings& s, double max_speed) {
 
 Solver::Solver(World& world, SolverSettings settings) : world_(world), settings_(settings) {
   state_.skin = state_.mesh_skin = settings_.skin;
-  state_.wall_history.assign(world_.walls.size() * world_.particles.size(), ContactHistory{});
-  state_.wall_touching.assign(state_.wall_history.size(), 0);
+  const bool rolling = has_rolling_spring(world_.rolling);
+  state_.pair_springs.assign(0, rolling);
+  state_.mesh_springs.assign(0, rolling);
+  state_.wall_springs.assign(world_.walls.size() * world_.particles.size(), rolling);
+  state_.wall_touching.assign(state_.wall_springs.size(), 0);
   for (const MeshWall& m : world_.meshes) state_.mesh_fields.emplace_back(m.mesh().num_triangles());
   rebuild_neighbors();
   rebuild_mesh_candidates(state_.time);
@@ -42,10 +45,14 @@ Solver::Solver(World& world, SolverSettings settings, SolverState state,
   if (neighbor_positions.size() != p.size())
     throw RunError("checkpoint: neighbour positions do not match the particle count");
   build_neighbor_list(neighbor_positions, p.radius, state_.skin, list_, p.body);
+  // A checkpoint holds rolling springs exactly when the case's rolling model keeps them.
+  const bool rolling = has_rolling_spring(world_.rolling);
+  state_.pair_springs.keeps_rolling = state_.wall_springs.keeps_rolling =
+      state_.mesh_springs.keeps_rolling = rolling;
   const std::size_t pairs = list_.pair_count(), walls = world_.walls.size() * p.size();
-  if (state_.pair_touching.size() != pairs || state_.pair_history.size() != pairs ||
+  if (state_.pair_touching.size() != pairs || !state_.pair_springs.fits(pairs) ||
       state_.pair_share.size() != pairs || state_.wall_touching.size() != walls ||
-      state_.wall_history.size() != walls)
+      !state_.wall_springs.fits(walls))
     throw RunError("checkpoint: contact state does not match the neighbour list or the walls");
   const std::size_t candidates = state_.mesh_candidates.size();
   // Without meshes the candidate state stays empty.
@@ -54,7 +61,7 @@ Solver::Solver(World& world, SolverSettings settings, SolverState state,
                     state_.mesh_candidates.row_start.size() == rows &&
                     (rows == 0 || state_.mesh_candidates.row_start.back() == candidates) &&
                     state_.mesh_touching.size() == candidates &&
-                    state_.mesh_history.size() == candidates &&
+                    state_.mesh_springs.fits(candidates) &&
                     state_.mesh_x_at_build.size() == (rows == 0 ? 0 : p.size());
   for (std::size_t m = 0; meshes_fit && m < world_.meshes.size(); ++m)
     meshes_fit = state_.mesh_fields[m].size() == world_.meshes[m].mesh().num_triangles();
@@ -87,7 +94,8 @@ void Solver::rebuild_neighbors() {
   build_neighbor_list(p.x, p.radius, state_.skin, fresh, p.body);
   // Carry the history of pairs present in both lists over (rows are sorted by partner, so a
   // merge per row finds them); new pairs start with an empty history.
-  std::vector<ContactHistory> history(fresh.pair_count());
+  ContactSprings springs;
+  springs.assign(fresh.pair_count(), state_.pair_springs.keeps_rolling);
   std::vector<std::uint8_t> touching(fresh.pair_count(), 0);
   if (!list_.row_start.empty()) {
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
@@ -98,14 +106,14 @@ void Solver::rebuild_neighbors() {
       for (std::uint32_t b = fresh.row_start[i]; b < fresh.row_start[i + 1]; ++b) {
         while (a < a_end && list_.partner[a] < fresh.partner[b]) ++a;
         if (a < a_end && list_.partner[a] == fresh.partner[b]) {
-          history[b] = state_.pair_history[a];
+          springs.set(b, state_.pair_springs.get(a));
           touching[b] = state_.pair_touching[a];
         }
       }
     }
   }
   list_ = std::move(fresh);
-  state_.pair_history = std::move(history);
+  state_.pair_springs = std::move(springs);
   state_.pair_touching = std::move(touching);
   state_.pair_share.resize(list_.pair_count());
   ++state_.rebuilds;
@@ -116,29 +124,28 @@ void Solver::renumber_wall_state(const std::vector<std::int64_t>& new_index, std
   // when the blocks shrink (a slot only moves down), backward when they grow (only up).
   const std::size_t n_old = new_index.size(), walls = world_.walls.size();
   std::vector<std::uint8_t>& touching = state_.wall_touching;
-  std::vector<ContactHistory>& history = state_.wall_history;
+  ContactSprings& springs = state_.wall_springs;
   const auto move = [&](std::size_t w, std::size_t i) {
     if (new_index[i] < 0) return;
     const std::size_t from = w * n_old + i;
     const std::size_t to = w * n_new + static_cast<std::size_t>(new_index[i]);
     touching[to] = touching[from];
-    history[to] = history[from];
+    springs.set(to, springs.get(from));
   };
   if (n_new <= n_old) {
     for (std::size_t w = 0; w < walls; ++w)
       for (std::size_t i = 0; i < n_old; ++i) move(w, i);
     touching.resize(walls * n_new);
-    history.resize(walls * n_new);
+    springs.resize(walls * n_new);
     return;
   }
   touching.resize(walls * n_new);
-  history.resize(walls * n_new);
+  springs.resize(walls * n_new);
   for (std::size_t w = walls; w-- > 0;) {
     for (std::size_t i = n_old; i-- > 0;) move(w, i);
     // The newcomers (new_index is the identity here) start without contact.
     std::fill(touching.begin() + w * n_new + n_old, touching.begin() + (w + 1) * n_new, 0);
-    std::fill(history.begin() + w * n_new + n_old, history.begin() + (w + 1) * n_new,
-              ContactHistory{});
+    for (std::size_t i = n_old; i < n_new; ++i) springs.set(w * n_new + i, ContactHistory{});
   }
 }
 
@@ -183,7 +190,8 @@ void Solver::remove_particles(std::span<const std::uint32_t> indices) {
   // below carries the surviving pairs' history over by its usual merge.
   NeighborList old;
   old.row_start.push_back(0);
-  std::vector<ContactHistory> pair_history;
+  ContactSprings pair_springs;
+  pair_springs.assign(0, state_.pair_springs.keeps_rolling);
   std::vector<std::uint8_t> pair_touching;
   for (std::size_t i = 0; i < n_old; ++i) {
     if (new_index[i] < 0) continue;
@@ -191,19 +199,20 @@ void Solver::remove_particles(std::span<const std::uint32_t> indices) {
       const std::int64_t j = new_index[list_.partner[k]];
       if (j < 0) continue;
       old.partner.push_back(static_cast<std::uint32_t>(j));
-      pair_history.push_back(state_.pair_history[k]);
+      pair_springs.push_back(state_.pair_springs.get(k));
       pair_touching.push_back(state_.pair_touching[k]);
     }
     old.row_start.push_back(static_cast<std::uint32_t>(old.partner.size()));
     old.x_at_build.push_back(list_.x_at_build[i]);
   }
   list_ = std::move(old);
-  state_.pair_history = std::move(pair_history);
+  state_.pair_springs = std::move(pair_springs);
   state_.pair_touching = std::move(pair_touching);
   if (!world_.meshes.empty()) {
     MeshCandidates cand;
     cand.row_start.push_back(0);
-    std::vector<ContactHistory> history;
+    ContactSprings springs;
+    springs.assign(0, state_.mesh_springs.keeps_rolling);
     std::vector<std::uint8_t> touching;
     std::vector<Vec3> x_at_build;
     const MeshCandidates& c = state_.mesh_candidates;
@@ -211,14 +220,14 @@ void Solver::remove_particles(std::span<const std::uint32_t> indices) {
       if (new_index[i] < 0) continue;
       for (std::uint32_t k = c.row_start[i]; k < c.row_start[i + 1]; ++k) {
         cand.ref.push_back(c.ref[k]);
-        history.push_back(state_.mesh_history[k]);
+        springs.push_back(state_.mesh_springs.get(k));
         touching.push_back(state_.mesh_touching[k]);
       }
       cand.row_start.push_back(static_cast<std::uint32_t>(cand.ref.size()));
       x_at_build.push_back(state_.mesh_x_at_build[i]);
     }
     state_.mesh_candidates = std::move(cand);
-    state_.mesh_history = std::move(history);
+    state_.mesh_springs = std::move(springs);
     state_.mesh_touching = std::move(touching);
     state_.mesh_x_at_build = std::move(x_at_build);
   }
@@ -235,7 +244,8 @@ void Solver::rebuild_mesh_candidates(double time) {
   state_.mesh_skin = state_.skin;
   mesh_finder_.build(world_.meshes, time, p.x, p.radius, state_.mesh_skin, fresh);
   // Carry the state of candidates present in both lists over (a merge per sorted row).
-  std::vector<ContactHistory> history(fresh.size());
+  ContactSprings springs;
+  springs.assign(fresh.size(), state_.mesh_springs.keeps_rolling);
   std::vector<std::uint8_t> touching(fresh.size(), 0);
   const MeshCandidates& old = state_.mesh_candidates;
   if (!old.row_start.empty()) {
@@ -247,14 +257,14 @@ void Solver::rebuild_mesh_candidates(double time) {
       for (std::uint32_t b = fresh.row_start[i]; b < fresh.row_start[i + 1]; ++b) {
         while (a < a_end && old.ref[a] < fresh.ref[b]) ++a;
         if (a < a_end && old.ref[a] == fresh.ref[b]) {
-          history[b] = state_.mesh_history[a];
+          springs.set(b, state_.mesh_springs.get(a));
           touching[b] = state_.mesh_touching[a];
         }
       }
     }
   }
   state_.mesh_candidates = std::move(fresh);
-  state_.mesh_history = std::move(history);
+  state_.mesh_springs = std::move(springs);
   state_.mesh_touching = std::move(touching);
   state_.mesh_x_at_build = p.x;
   state_.mesh_build_time = time;
@@ -427,7 +437,7 @@ void Solver::own_contacts(const Rolling& rolling, double dt) {
         if (dist2 >= r_sum * r_sum) {
           if (state_.pair_touching[k]) {
             state_.pair_touching[k] = 0;
-            state_.pair_history[k] = ContactHistory{};
+            state_.pair_springs.set(k, ContactHistory{});
           }
           continue;
         }
@@ -455,8 +465,10 @@ void Solver::own_contacts(const Rolling& rolling, double dt) {
           const double ai = p.mass[i] * ri * ri, aj = p.mass[j] * rj * rj;
           c.rolling_inertia = 1.4 * ai * aj / (ai + aj);
         }
-        const ContactResult r = evaluate_contact(c, mt.pair(p.material[i], p.material[j]), opt,
-                                                 rolling, dt, state_.pair_history[k]);
+        Vec3 no_rolling;
+        ContactHistoryRef h = state_.pair_springs.at(k, no_rolling);
+        const ContactResult r =
+            evaluate_contact(c, mt.pair(p.material[i], p.material[j]), opt, rolling, dt, h);
         f += r.force;
         t += r.torque_i;
         state_.pair_share[k] = PartnerShare{r.force, r.torque_j};
@@ -468,7 +480,7 @@ void Solver::own_contacts(const Rolling& rolling, double dt) {
         if (wc.overlap <= 0.0) {
           if (state_.wall_touching[slot]) {
             state_.wall_touching[slot] = 0;
-            state_.wall_history[slot] = ContactHistory{};
+            state_.wall_springs.set(slot, ContactHistory{});
           }
           continue;
         }
@@ -484,8 +496,10 @@ void Solver::own_contacts(const Rolling& rolling, double dt) {
         if constexpr (Rolling::needs_spin_axis) c.spin_axis_i = spin_axis_[i];
         c.v_rel = p.v[i] + cross(c.omega_i, -c.lever_i * c.n) - wc.wall_velocity;
         if constexpr (Rolling::needs_inertia) c.rolling_inertia = 1.4 * p.mass[i] * ri * ri;
-        const ContactResult r = evaluate_contact(c, mt.pair(p.material[i], wall.material), opt,
-                                                 rolling, dt, state_.wall_history[slot]);
+        Vec3 no_rolling;
+        ContactHistoryRef h = state_.wall_springs.at(slot, no_rolling);
+        const ContactResult r =
+            evaluate_contact(c, mt.pair(p.material[i], wall.material), opt, rolling, dt, h);
         f += r.force;
         t += r.torque_i;
       }
@@ -538,7 +552,7 @@ std::uint64_t Solver::mesh_contacts(std::size_t i, const Rolling& rolling, doubl
       if (hit[k2 - b0] || !state_.mesh_touching[k2] || ref2.mesh != ref.mesh ||
           !tm.is_coplanar_neighbour(TriangleId(ref.triangle), TriangleId(ref2.triangle)))
         continue;
-      state_.mesh_history[k] = state_.mesh_history[k2];
+      state_.mesh_springs.set(k, state_.mesh_springs.get(k2));
       handed_over[k - b0] = 1;
       break;
     }
@@ -551,7 +565,7 @@ std::uint64_t Solver::mesh_contacts(std::size_t i, const Rolling& rolling, doubl
     if (!sc) {
       if (state_.mesh_touching[k]) {
         state_.mesh_touching[k] = 0;
-        state_.mesh_history[k] = ContactHistory{};
+        state_.mesh_springs.set(k, ContactHistory{});
       }
       continue;
     }
@@ -581,8 +595,9 @@ std::uint64_t Solver::mesh_contacts(std::size_t i, const Rolling& rolling, doubl
     c.v_rel = p.v[i] + cross(c.omega_i, -c.lever_i * c.n) - v_wall;
     if constexpr (Rolling::needs_inertia) c.rolling_inertia = 1.4 * p.mass[i] * ri * ri;
     const PairCoefficients& pair = mt.pair(p.material[i], wall.material());
-    const ContactResult r =
-        evaluate_contact(c, pair, world_.contact, rolling, dt, state_.mesh_history[k]);
+    Vec3 no_rolling;
+    ContactHistoryRef h = state_.mesh_springs.at(k, no_rolling);
+    const ContactResult r = evaluate_contact(c, pair, world_.contact, rolling, dt, h);
     f += r.force;
     t += r.torque_i;
     // What the triangle receives this step; the work is evaluated at the commit.

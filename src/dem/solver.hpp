@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "dem/contact_law.hpp"
+#include "dem/contact_springs.hpp"
 #include "dem/mesh_candidates.hpp"
 #include "dem/neighbor_list.hpp"
 #include "dem/parallel.hpp"
@@ -68,17 +69,17 @@ struct SolverState {
   double mesh_skin = 0.0;  ///< skin of the current mesh candidates [m]
   ContactCounts counts;
   std::vector<std::uint8_t> pair_touching;
-  std::vector<ContactHistory> pair_history;
+  ContactSprings pair_springs;
   std::vector<PartnerShare> pair_share;
   std::vector<std::uint8_t> wall_touching;
-  std::vector<ContactHistory> wall_history;
+  ContactSprings wall_springs;
   // Mesh walls: candidate triangles per particle, with the particle positions and the time
   // they were found for, the contact state per candidate, and each mesh's per-triangle fields.
   MeshCandidates mesh_candidates;
   std::vector<Vec3> mesh_x_at_build;
   double mesh_build_time = 0.0;  ///< s
   std::vector<std::uint8_t> mesh_touching;
-  std::vector<ContactHistory> mesh_history;
+  ContactSprings mesh_springs;
   std::vector<TriangleFields> mesh_fields;  ///< one per world mesh
 };
 

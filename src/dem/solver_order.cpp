@@ -30,7 +30,9 @@ void Solver::sort_particles() {
   const auto old_sphere = [&](std::size_t s) { return order.old_of_new[s]; };
   for (std::size_t w = 0; w < world_.walls.size(); ++w) {
     permute_in_place(std::span(state_.wall_touching).subspan(w * n, n), old_sphere, done);
-    permute_in_place(std::span(state_.wall_history).subspan(w * n, n), old_sphere, done);
+    permute_in_place(std::span(state_.wall_springs.shear).subspan(w * n, n), old_sphere, done);
+    if (state_.wall_springs.keeps_rolling)
+      permute_in_place(std::span(state_.wall_springs.rolling).subspan(w * n, n), old_sphere, done);
   }
 
   // The pair list in the new numbering, for the merge of the rebuild that follows: a pair
@@ -69,12 +71,14 @@ void Solver::sort_particles() {
     list_.row_start = std::move(start);
     for (std::size_t s = 0; s < entry.size(); ++s) list_.partner[s] = entry[s].partner;
     const auto old_pair = [&](std::size_t s) { return entry[s].pair; };
-    permute_in_place(std::span(state_.pair_history), old_pair, done);
+    ContactSprings& springs = state_.pair_springs;
+    permute_in_place(std::span(springs.shear), old_pair, done);
+    permute_in_place(std::span(springs.rolling), old_pair, done);  // empty without a spring
     permute_in_place(std::span(state_.pair_touching), old_pair, done);
     for (std::size_t s = 0; s < entry.size(); ++s)
       if (entry[s].swapped) {
-        ContactHistory& h = state_.pair_history[s];
-        h = ContactHistory{-h.shear, -h.rolling};
+        const ContactHistory h = springs.get(s);
+        springs.set(s, ContactHistory{-h.shear, -h.rolling});
       }
   }
 
@@ -95,7 +99,8 @@ void Solver::sort_particles() {
     c.row_start = std::move(row_start);
     const auto old_of = [&](std::size_t s) { return old_candidate[s]; };
     permute_in_place(std::span(c.ref), old_of, done);
-    permute_in_place(std::span(state_.mesh_history), old_of, done);
+    permute_in_place(std::span(state_.mesh_springs.shear), old_of, done);
+    permute_in_place(std::span(state_.mesh_springs.rolling), old_of, done);
     permute_in_place(std::span(state_.mesh_touching), old_of, done);
     permute_in_place(std::span(state_.mesh_x_at_build), old_sphere, done);
     index_candidates_by_triangle();

@@ -17,7 +17,7 @@ namespace chutewear {
 namespace {
 
 constexpr char kMagic[8] = "CHWCKPT";
-constexpr std::uint32_t kVersion = 8;
+constexpr std::uint32_t kVersion = 9;
 
 // FNV-1a, 64 bits (Fowler, Noll & Vo; IETF draft-eastlake-fnv): each step h ← (h ⊕ byte) · p
 // is a bijection of h for a given byte, and a changed byte changes that step's result, so any
@@ -199,16 +199,19 @@ void fields(Archive& a, C& c) {
   a(s.mesh_skin);
   a(s.counts);
   a(s.pair_touching);
-  a(s.pair_history);
+  a(s.pair_springs.shear);
+  a(s.pair_springs.rolling);
   a(s.pair_share);
   a(s.wall_touching);
-  a(s.wall_history);
+  a(s.wall_springs.shear);
+  a(s.wall_springs.rolling);
   a(s.mesh_candidates.row_start);
   a(s.mesh_candidates.ref);
   a(s.mesh_x_at_build);
   a(s.mesh_build_time);
   a(s.mesh_touching);
-  a(s.mesh_history);
+  a(s.mesh_springs.shear);
+  a(s.mesh_springs.rolling);
   a(s.mesh_fields);
   a(c.neighbor_positions);
   auto& src = c.sources;

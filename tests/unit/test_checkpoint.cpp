@@ -21,7 +21,8 @@ Checkpoint sample() {
   c.solver.steps = 12345;
   c.solver.counts = {3, 4};
   c.solver.pair_touching = {1, 0};
-  c.solver.pair_history = {{{1e-6, 0, 0}, {0, 2e-9, 0}}, {}};
+  c.solver.pair_springs.shear = {{1e-6, 0, 0}, {}};
+  c.solver.pair_springs.rolling = {{0, 2e-9, 0}, {}};
   c.solver.pair_share = {{{1, 2, 3}, {4, 5, 6}}, {}};
   c.neighbor_positions = c.particles.x;
   c.frames_written = 6;
@@ -44,7 +45,8 @@ TEST(Checkpoint, RoundTripsEveryField) {
   EXPECT_EQ(b.solver.steps, 12345u);
   EXPECT_EQ(b.solver.counts.particle_wall, 4u);
   EXPECT_EQ(b.solver.pair_touching, a.solver.pair_touching);
-  EXPECT_EQ(b.solver.pair_history[0].rolling, a.solver.pair_history[0].rolling);
+  EXPECT_EQ(b.solver.pair_springs.shear, a.solver.pair_springs.shear);
+  EXPECT_EQ(b.solver.pair_springs.rolling, a.solver.pair_springs.rolling);
   EXPECT_EQ(b.solver.pair_share[0].torque, a.solver.pair_share[0].torque);
   EXPECT_EQ(b.pvd_frames, a.pvd_frames);
   EXPECT_EQ(b.rows_written, 11u);

@@ -3,10 +3,15 @@
 // clumps whole and in template order, and the arrays and maps carried through it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <numeric>
+#include <random>
+#include <span>
 #include <vector>
 
 #include "dem/bodies.hpp"
 #include "dem/clump_template.hpp"
+#include "dem/permute_in_place.hpp"
 #include "dem/spatial_order.hpp"
 
 namespace chutewear {
@@ -59,6 +64,25 @@ TEST(SpatialOrder, SortsAlongTheCurveKeepingClumpsWholeAndCarryingEveryArray) {
   EXPECT_EQ(p.x[4], sub_x[1]);
   EXPECT_EQ(p.inv_mass[3], 0.0);  // a sub-sphere's zero inverse mass moved with it
   EXPECT_GT(p.inv_mass[2], 0.0);
+}
+
+// The in-place reordering is the gather into a copy, element for element: a shuffled
+// permutation of 1000 (long cycles), one with fixed points and 2-cycles, and the identity.
+TEST(SpatialOrder, PermutingInPlaceGivesTheGatherIntoACopy) {
+  std::vector<std::vector<std::uint32_t>> orders(3, std::vector<std::uint32_t>(1000));
+  for (auto& o : orders) std::iota(o.begin(), o.end(), 0u);
+  std::shuffle(orders[0].begin(), orders[0].end(), std::mt19937(7));
+  for (std::size_t s = 0; s + 1 < 1000; s += 3) std::swap(orders[1][s], orders[1][s + 1]);
+  std::vector<bool> done;
+  for (const auto& old_of_new : orders) {
+    std::vector<double> v(1000);
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = 0.5 * static_cast<double>(i) - 7.0;
+    std::vector<double> gathered(v.size());
+    for (std::size_t s = 0; s < v.size(); ++s) gathered[s] = v[old_of_new[s]];
+    permute_in_place(
+        std::span(v), [&](std::size_t s) { return old_of_new[s]; }, done);
+    EXPECT_EQ(v, gathered);
+  }
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <map>
 #include <vector>
 
+#include "core/error.hpp"
 #include "dem/fill.hpp"
 #include "dem/parallel.hpp"
 #include "mesh_support.hpp"
@@ -170,6 +171,52 @@ TEST(SpatialSort, ASolverResumedFromItsStateContinuesBitForBit) {
   expect_bitwise_equal(a.v, b.v);
   expect_bitwise_equal(a.omega, b.omega);
   EXPECT_EQ(a.wear, b.wear);
+}
+
+// The rolling spring (24 B per contact) is stored only for the model that has one (EPSD,
+// contact_springs.hpp): the constant torque keeps none, EPSD one per contact of every kind,
+// carried through the re-sorts (sort_every 1) and a resume bit for bit; a state without them
+// does not resume an EPSD world.
+TEST(SpatialSort, TheRollingSpringIsKeptOnlyForTheModelThatHasOne) {
+  World constant = falling_spheres();
+  Solver without(constant, SolverSettings{kDt, 5e-4, 0.0, 1});
+  World epsd = falling_spheres();
+  epsd.rolling = EpsdRolling{};
+  const SolverSettings settings{kDt, 5e-4, 0.0, 1};
+  Solver with(epsd, settings);
+  for (int k = 0; k < kSortedSteps; ++k) {
+    without.step();
+    with.step();
+  }
+  const SolverState& a = without.state();
+  EXPECT_TRUE(a.pair_springs.rolling.empty());
+  EXPECT_TRUE(a.wall_springs.rolling.empty());
+  EXPECT_TRUE(a.mesh_springs.rolling.empty());
+  EXPECT_EQ(a.wall_springs.shear.size(), 4 * constant.particles.size());
+  const SolverState& b = with.state();
+  EXPECT_EQ(b.pair_springs.rolling.size(), b.pair_springs.shear.size());
+  EXPECT_EQ(b.wall_springs.rolling.size(), 4 * epsd.particles.size());
+  EXPECT_EQ(b.mesh_springs.rolling.size(), b.mesh_candidates.size());
+  const auto loaded = [](const std::vector<Vec3>& v) {
+    return std::count_if(v.begin(), v.end(), [](const Vec3& m) { return norm2(m) > 0.0; });
+  };
+  EXPECT_GT(loaded(b.pair_springs.rolling), 10);  // the springs are really in use
+
+  World copy = epsd;
+  Solver resumed(copy, settings, with.state(), with.neighbor_positions());
+  const std::uint64_t rebuilds_before = with.neighbor_rebuilds();
+  for (int k = 0; k < kSortedSteps; ++k) {
+    with.step();
+    resumed.step();
+  }
+  ASSERT_GT(with.neighbor_rebuilds(), rebuilds_before + 2);  // re-sorted after the resume
+  expect_bitwise_equal(epsd.particles.omega, copy.particles.omega);
+  expect_bitwise_equal(epsd.particles.x, copy.particles.x);
+
+  SolverState lacking = with.state();
+  lacking.wall_springs.rolling.clear();
+  World other = epsd;
+  EXPECT_THROW(Solver(other, settings, lacking, with.neighbor_positions()), RunError);
 }
 
 }  // namespace
