@@ -290,7 +290,7 @@ class Resume(unittest.TestCase):
 SHORTENED_ELSEWHERE = {"transfer-chute": "test_cli_throughput",
                        "transfer-chute-custom": "test_cli_throughput",
                        "disc-tester": "test_cli_calibration", "wear-tester": "test_cli_calibration",
-                       "upscaling-slice": "test_upscaling"}
+                       "upscaling-slice": "test_upscaling", "liner-life": "test_cli_liner_life"}
 
 
 class BundledCases(unittest.TestCase):
