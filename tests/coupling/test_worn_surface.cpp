@@ -88,7 +88,9 @@ TEST(WornSurface, UniformDepthMovesEveryVertexByIt) {
   const TriangleMesh rest = irregular_inclined_plate();
   const std::vector<double> d =
       vertex_wear_depths(rest, std::vector<double>(rest.num_triangles(), 3e-3));
-  for (double x : d) EXPECT_NEAR(x, 3e-3, 1e-18);
+  // Σ A h / Σ A of equal h: exact but for the rounding of the two sums (a vertex has up to
+  // ~8 triangles: a few ulps, and FMA contraction differs between builds), so 1e-14 relative.
+  for (double x : d) EXPECT_NEAR(x, 3e-3, 3e-3 * 1e-14);
 }
 
 TEST(WornSurface, WrongCountThrowsRunError) {
