@@ -5,7 +5,6 @@
 // the FEM, every interval converges, and the sag is the FEM's static deflection under the
 // bed's weight; the static bed's load on the chute is its weight.
 #include <gtest/gtest.h>
-#include <unistd.h>  // getpid: a unique output folder per process
 
 #include <algorithm>
 #include <cmath>
@@ -19,6 +18,7 @@
 #include "io/case.hpp"
 #include "record.hpp"
 #include "run/case_runner.hpp"
+#include "temp_dir.hpp"
 
 namespace chutewear {
 namespace {
@@ -109,25 +109,7 @@ struct Outcome {
   bool wrote_fem_frames = false;
 };
 
-// An output folder in the system's temporary directory, removed when the test is done with it
-// (also when run_case throws).
-class TempDir {
- public:
-  explicit TempDir(const std::string& name)
-      : path_(std::filesystem::temp_directory_path() / (name + "_" + std::to_string(::getpid()))) {
-    std::filesystem::remove_all(path_);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
+using test::TempDir;
 
 Outcome run(const std::string& mode, const std::string& plate) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();

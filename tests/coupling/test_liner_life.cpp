@@ -7,7 +7,6 @@
 // allowance / (W p v), the depth linear in the operating hours, and the naive estimate equal
 // to it. Bad wear_evolution input is refused naming file, key and value.
 #include <gtest/gtest.h>
-#include <unistd.h>  // getpid: a unique output folder per process
 
 #include <cmath>
 #include <filesystem>
@@ -20,6 +19,7 @@
 #include "io/case.hpp"
 #include "record.hpp"
 #include "run/case_runner.hpp"
+#include "temp_dir.hpp"
 
 namespace chutewear {
 namespace {
@@ -65,23 +65,7 @@ std::string case_text(const std::string& end, const std::string& evolution) {
   return t;
 }
 
-class TempDir {
- public:
-  explicit TempDir(const std::string& name)
-      : path_(std::filesystem::temp_directory_path() / (name + "_" + std::to_string(::getpid()))) {
-    std::filesystem::remove_all(path_);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
+using test::TempDir;
 
 // Columns a and b of each row of liner_life.csv: 4, 6 the life curve (operating hours,
 // deepest depth), 11, 12 the plate (max displacement, max von Mises).
