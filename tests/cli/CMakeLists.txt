@@ -2,21 +2,47 @@
 # End-to-end tests of the CLI; outputs are read back with VTK's own reader (python3-vtk9),
 # which lives in Debian's /usr/bin/python3 (not in a virtualenv python).
 find_program(DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
-# One CTest test per Python module: test_cli (cases, bad input, outputs, Ctrl-C, resume), the
-# mesh walls, factories and clumps end to end, damaged input (test_cli_damaged), the transfer
-# chute at its design flow (test_cli_throughput), the scenario's expanded text
-# (test_cli_scenario_text), the particle-upscaling check, and the HTML
-# report (opened in headless Chromium). Passive OpenMP waiting: the runs share the cores with
-# the tests CTest runs beside them (tests/CMakeLists.txt).
-foreach(module test_cli test_cli_meshes test_cli_factories test_cli_clumps test_cli_damaged
-               test_cli_transfer_chute test_cli_throughput test_cli_scenario_text
-               test_cli_calibration test_cli_runtime test_cli_liner_life test_cli_curved_chute
-               test_sweep test_report test_study_report test_upscaling)
+# One CTest test per Python module (test_X.py is the test X), each a separate process, so CTest
+# runs as many at once as there are cores (scripts/test.sh); cli_support.py holds what they
+# share. COST is the module's seconds in Release on a 2-core machine with the rest of the suite
+# beside it (docs/validation.md, "How the suite runs"): CTest starts the costliest first, so
+# no long module is left to run alone at the end. Passive OpenMP waiting: the runs share the
+# cores with the tests CTest runs beside them (tests/CMakeLists.txt).
+set(cli_modules
+  # module                   cost [s]
+  test_cli_throughput        90
+  test_cli_transfer_chute    75
+  test_upscaling             60
+  test_cli_curved_chute      50
+  test_sweep                 40
+  test_cli_bundled_cases     35
+  test_cli_calibration       30
+  test_report                25
+  test_study_report          20
+  test_cli_liner_life        12
+  test_cli_runtime           12
+  test_cli_resume            8
+  test_cli_clumps            4
+  test_cli_damaged           4
+  test_cli_factories         3
+  test_cli_scenario_text     3
+  test_cli_meshes            3
+  test_cli                   3)
+# A module left out of the list would never run: refuse to configure.
+file(GLOB present RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS test_*.py)
+foreach(file ${present})
+  string(REPLACE ".py" "" module ${file})
+  if(NOT module IN_LIST cli_modules)
+    message(FATAL_ERROR "tests/cli/${file} is not in the list of tests/cli/CMakeLists.txt")
+  endif()
+endforeach()
+while(cli_modules)
+  list(POP_FRONT cli_modules module cost)
   string(REPLACE "test_" "" name ${module})
   add_test(NAME ${name}
            COMMAND ${DEBIAN_PYTHON} -m unittest -v ${module}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(${name} PROPERTIES
-    LABELS cli TIMEOUT 900
+    LABELS cli TIMEOUT 900 COST ${cost}
     ENVIRONMENT "CHUTEWEAR_BIN=$<TARGET_FILE:chutewear_cli>;CHUTEWEAR_ROOT=${PROJECT_SOURCE_DIR};OMP_WAIT_POLICY=PASSIVE")
-endforeach()
+endwhile()

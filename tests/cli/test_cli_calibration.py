@@ -10,7 +10,7 @@ import subprocess
 import tempfile
 import unittest
 
-from test_cli import BIN, ROOT, run
+from cli_support import BIN, ROOT, run
 
 DISC = os.path.join(ROOT, "cases", "disc-tester", "case.yaml")
 WEAR = os.path.join(ROOT, "cases", "wear-tester", "case.yaml")

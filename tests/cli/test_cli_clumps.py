@@ -10,7 +10,7 @@ import unittest
 import numpy as np
 from vtk.util.numpy_support import vtk_to_numpy
 
-from test_cli import HERE, check_resume, pvd_files, read_vtp, run
+from cli_support import HERE, check_resume, pvd_files, read_vtp, run
 
 CLUMPS = os.path.join(HERE, "cases", "clumps.yaml")
 

@@ -9,7 +9,7 @@ import shutil
 import tempfile
 import unittest
 
-from test_cli import ROOT, run
+from cli_support import ROOT, run
 
 
 def shortened(text):

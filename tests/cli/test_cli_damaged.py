@@ -12,7 +12,7 @@ import subprocess
 import tempfile
 import unittest
 
-from test_cli import BIN, HERE, ROOT, TINY, run
+from cli_support import BIN, HERE, ROOT, TINY, run
 
 PLATE = os.path.join(HERE, "cases", "stream_on_plate.yaml")
 WEAR = os.path.join(ROOT, "cases", "wear-tester", "case.yaml")

@@ -11,7 +11,7 @@ import unittest
 
 from vtk.util.numpy_support import vtk_to_numpy
 
-from test_cli import HERE, check_resume, pvd_files, read_vtp, run
+from cli_support import HERE, check_resume, pvd_files, read_vtp, run
 
 POUR = os.path.join(HERE, "cases", "pour.yaml")
 DENSITY = 2500.0

@@ -11,7 +11,7 @@ import unittest
 
 import yaml
 
-from test_cli import HERE, assert_same_outputs, kill_when, run
+from cli_support import HERE, assert_same_outputs, kill_when, run
 from test_cli_throughput import write_case
 
 ROOT = os.environ.get("CHUTEWEAR_ROOT", os.path.join(HERE, "..", ".."))

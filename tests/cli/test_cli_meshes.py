@@ -11,7 +11,7 @@ import unittest
 
 from vtk.util.numpy_support import vtk_to_numpy
 
-from test_cli import HERE, check_resume, pvd_files, read_vtp, run
+from cli_support import HERE, check_resume, pvd_files, read_vtp, run
 
 MESH = os.path.join(HERE, "cases", "mesh.yaml")
 CELL_FIELDS = ("wear_depth", "wear_volume", "normal_energy", "normal_energy_per_area",

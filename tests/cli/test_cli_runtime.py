@@ -13,7 +13,7 @@ import tempfile
 import time
 import unittest
 
-from test_cli import BIN, HERE, ROOT, TINY, run
+from cli_support import BIN, HERE, ROOT, TINY, run
 
 STREAM = os.path.join(HERE, "cases", "stream_on_plate.yaml")
 

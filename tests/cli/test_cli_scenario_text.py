@@ -7,7 +7,7 @@ import os
 import tempfile
 import unittest
 
-from test_cli import ROOT, run
+from cli_support import ROOT, run
 
 DEFAULT_CASE = os.path.join(ROOT, "cases", "transfer-chute", "case.yaml")
 INJECTIONS = ("x, interval: -1", "a\nb: 1", "two_way}\nend_time: 0.1", "'#")

@@ -10,7 +10,7 @@ import re
 import tempfile
 import unittest
 
-from test_cli import ROOT, run
+from cli_support import ROOT, run
 
 DEFAULT_CASE = os.path.join(ROOT, "cases", "transfer-chute", "case.yaml")
 

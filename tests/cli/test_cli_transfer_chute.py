@@ -14,7 +14,7 @@ import unittest
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
-from test_cli import HERE, ROOT, assert_same_outputs, kill_when, pvd_files, read_vtp, run
+from cli_support import HERE, ROOT, assert_same_outputs, kill_when, pvd_files, read_vtp, run
 
 G = 9.81
 GOLDEN = os.path.join(HERE, "golden", "transfer_chute_short.json")

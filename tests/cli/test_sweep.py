@@ -12,7 +12,7 @@ import tempfile
 import time
 import unittest
 
-from test_cli import BIN, HERE, run
+from cli_support import BIN, HERE, run
 
 BASE = os.path.join(HERE, "cases", "stream_on_plate.yaml")
 STUDY = f"""study: tiny-study

@@ -12,7 +12,7 @@ import sys
 import tempfile
 import unittest
 
-from test_cli import ROOT, run
+from cli_support import ROOT, run
 
 sys.path.insert(0, os.path.join(ROOT, "tools", "upscaling"))
 from scaled_case import TemplateError, scaled_case_text  # noqa: E402
