@@ -11,21 +11,21 @@ find_program(DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED
 set(cli_modules
   # module                   cost [s]
   test_cli_throughput        90
-  test_cli_transfer_chute    75
   test_upscaling             60
+  test_cli_transfer_chute    55
   test_cli_curved_chute      50
-  test_sweep                 40
-  test_cli_bundled_cases     35
+  test_sweep                 30
   test_cli_calibration       30
   test_report                25
+  test_cli_bundled_cases     20
   test_study_report          20
-  test_cli_liner_life        12
-  test_cli_runtime           12
-  test_cli_resume            8
+  test_cli_runtime           18
+  test_cli_liner_life        17
+  test_cli_resume            5
+  test_cli_damaged           5
   test_cli_clumps            4
-  test_cli_damaged           4
+  test_cli_scenario_text     4
   test_cli_factories         3
-  test_cli_scenario_text     3
   test_cli_meshes            3
   test_cli                   3)
 # A module left out of the list would never run: refuse to configure.

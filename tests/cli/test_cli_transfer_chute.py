@@ -191,16 +191,11 @@ class TransferChute(unittest.TestCase):
             tol = golden["relative_tolerance"][key]
             self.assertAlmostEqual(got, ref, delta=tol * abs(ref), msg=key)
 
-
-class KillAndResume(unittest.TestCase):
     def test_kill_9_then_resume_gives_the_same_results(self):
-        text = SHORT_HOPPER.replace("end_time: 1.4", "end_time: 1.2")
+        """Killed mid-flow and resumed, the run writes what the uninterrupted one above wrote
+        (the report, written after the run, touches none of the files compared)."""
         with tempfile.TemporaryDirectory() as d:
-            case = write_case(d, text)
-            whole, parts = os.path.join(d, "whole"), os.path.join(d, "parts")
-            r = run("run", case, "--out", whole, "--quiet", "--threads", "1", "--no-report",
-                    timeout=900)
-            self.assertEqual(r.returncode, 0, r.stderr)
+            parts = os.path.join(d, "parts")
             ck = os.path.join(parts, "checkpoint.bin")
 
             # Kill it mid-flow: after the stream has reached the chute (coupling rows with a
@@ -209,14 +204,15 @@ class KillAndResume(unittest.TestCase):
                 coupling = os.path.join(parts, "coupling.csv")
                 return os.path.exists(coupling) and len(read_rows(coupling)) >= 19 \
                     and os.path.exists(ck)
-            self.assertTrue(kill_when(["run", case, "--out", parts, "--quiet", "--threads", "1",
-                                       "--no-report", "--checkpoint-every", "0.5"], ready, 0.7),
+            self.assertTrue(kill_when(["run", self.case, "--out", parts, "--quiet", "--threads",
+                                       "1", "--no-report", "--checkpoint-every", "0.5"], ready,
+                                      0.7),
                             "the run ended before it could be killed")
             self.assertFalse([n for n in os.listdir(parts) if n.endswith(".tmp")])
-            r = run("run", case, "--out", parts, "--quiet", "--threads", "1", "--no-report",
+            r = run("run", self.case, "--out", parts, "--quiet", "--threads", "1", "--no-report",
                     "--resume", timeout=900)
             self.assertEqual(r.returncode, 0, r.stderr)
-            assert_same_outputs(self, whole, parts,
+            assert_same_outputs(self, self.out, parts,
                                 ("timeseries.csv", "coupling.csv", "fem.pvd", "mesh_chute.pvd"),
                                 ("chute", "coupling", "mass_balance", "meshes", "steps"))
 

@@ -45,34 +45,44 @@ def table(folder):
 
 
 class Sweep(unittest.TestCase):
+    """One uninterrupted serial run of the study, the table the other runs must give."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.study = write_study(cls.tmp.name)
+        cls.whole = os.path.join(cls.tmp.name, "whole")
+        cls.result = run("sweep", cls.study, "--out", cls.whole, "--quiet", timeout=600)
+        cls.rows = table(cls.whole) if cls.result.returncode == 0 else None
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def setUp(self):
+        self.assertEqual(self.result.returncode, 0, self.result.stderr)
+
     def test_cases_are_named_run_and_tabulated(self):
-        with tempfile.TemporaryDirectory() as d:
-            out = os.path.join(d, "study")
-            r = run("sweep", write_study(d), "--out", out, "--quiet", timeout=600)
-            self.assertEqual(r.returncode, 0, r.stderr)
-            rows = table(out)
-            self.assertEqual([row["name"] for row in rows], NAMES)
-            for row in rows:
-                self.assertEqual(row["status"], "completed")
-                self.assertGreater(float(row["chute.normal_energy"]), 0.0)
-                self.assertAlmostEqual(float(row["simulated_time"]), float(row["end_time"]),
-                                       delta=1e-4)
-                with open(os.path.join(out, row["name"], "case.yaml")) as f:
-                    text = f.read()
-                self.assertIn("rayleigh_fraction: " + row["time_step.rayleigh_fraction"], text)
-                self.assertIn("interval: 0.1", text)
-            # Run again: nothing left to do, the same table.
-            r = run("sweep", write_study(d), "--out", out, timeout=600)
-            self.assertEqual(r.returncode, 0, r.stderr)
-            self.assertIn("(0 to run)", r.stderr)
-            self.assertEqual(table(out), rows)
+        self.assertEqual([row["name"] for row in self.rows], NAMES)
+        for row in self.rows:
+            self.assertEqual(row["status"], "completed")
+            self.assertGreater(float(row["chute.normal_energy"]), 0.0)
+            self.assertAlmostEqual(float(row["simulated_time"]), float(row["end_time"]),
+                                   delta=1e-4)
+            with open(os.path.join(self.whole, row["name"], "case.yaml")) as f:
+                text = f.read()
+            self.assertIn("rayleigh_fraction: " + row["time_step.rayleigh_fraction"], text)
+            self.assertIn("interval: 0.1", text)
+        # Run again: nothing left to do, the same table.
+        r = run("sweep", self.study, "--out", self.whole, timeout=600)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("(0 to run)", r.stderr)
+        self.assertEqual(table(self.whole), self.rows)
 
     def test_killed_study_resumes_to_the_same_table(self):
         with tempfile.TemporaryDirectory() as d:
-            study = write_study(d)
-            whole, parts = os.path.join(d, "whole"), os.path.join(d, "parts")
-            self.assertEqual(run("sweep", study, "--out", whole, "--quiet").returncode, 0)
-            p = subprocess.Popen([BIN, "sweep", study, "--out", parts, "--quiet"],
+            parts = os.path.join(d, "parts")
+            p = subprocess.Popen([BIN, "sweep", self.study, "--out", parts, "--quiet"],
                                  start_new_session=True, stderr=subprocess.DEVNULL)
             first = os.path.join(parts, NAMES[0], "out", "summary.json")
             deadline = time.time() + 300
@@ -80,26 +90,24 @@ class Sweep(unittest.TestCase):
                 time.sleep(0.05)
             os.killpg(p.pid, signal.SIGKILL)   # the sweep and its running cases, mid-way
             p.wait(timeout=30)
-            r = run("sweep", study, "--out", parts, "--quiet", timeout=600)
+            r = run("sweep", self.study, "--out", parts, "--quiet", timeout=600)
             self.assertEqual(r.returncode, 0, r.stderr)
-            self.assertEqual(table(parts), table(whole))
+            self.assertEqual(table(parts), self.rows)
 
     @unittest.skipUnless(shutil.which("mpirun"), "Open MPI (openmpi-bin) is not installed")
     def test_two_mpi_ranks_give_the_serial_table(self):
         with tempfile.TemporaryDirectory() as d:
-            study = write_study(d)
-            serial, ranks = os.path.join(d, "serial"), os.path.join(d, "mpi")
-            self.assertEqual(run("sweep", study, "--out", serial, "--quiet").returncode, 0)
+            ranks = os.path.join(d, "mpi")
             env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
                        OMPI_MCA_rmaps_base_oversubscribe="1")
-            r = subprocess.run(["mpirun", "-np", "2", BIN, "sweep", study, "--out", ranks],
+            r = subprocess.run(["mpirun", "-np", "2", BIN, "sweep", self.study, "--out", ranks],
                                capture_output=True, text=True, timeout=600, env=env)
             self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
             if "built without MPI" in r.stderr:
                 self.skipTest("this build has no MPI")
             self.assertIn("rank 0:", r.stderr)
             self.assertIn("rank 1:", r.stderr)   # both ranks took cases
-            self.assertEqual(table(ranks), table(serial))
+            self.assertEqual(table(ranks), self.rows)
 
 
 def calibrated(mu_s_pp):
