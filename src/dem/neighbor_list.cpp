@@ -20,18 +20,19 @@ std::size_t part_begin(std::size_t size, std::size_t parts, std::size_t t) {
 }
 
 // Stable counting sort of the indices 0 .. keys.size()-1 by their key (< key_count): start gets
-// key_count + 1 entries, order the indices grouped by key with start[c] the first of key c,
-// ascending within each key. Thread t counts the keys of its contiguous part of the indices
-// (count is that scratch); the counts of one key are turned into offsets in thread order, so
-// every part places its indices behind those of the parts before it, and the result is the
-// serial one for any thread count.
+// key_count + 1 entries, and place(k, s) is called once per index k with its position s in the
+// sorted order (indices grouped by key, start[c] the first position of key c, ascending within
+// each key). Thread t counts the keys of its contiguous part of the indices (count is that
+// scratch); the counts of one key are turned into offsets in thread order, so every part places
+// its indices behind those of the parts before it, and the result is the serial one for any
+// thread count.
+template <class Place>
 void counting_sort(std::span<const std::uint32_t> keys, std::size_t key_count, bool parallel,
-                   std::vector<std::uint32_t>& start, std::vector<std::uint32_t>& order,
-                   std::vector<std::uint32_t>& count) {
+                   std::vector<std::uint32_t>& start, std::vector<std::uint32_t>& count,
+                   Place place) {
   const std::size_t m = keys.size();
   std::vector<std::uint32_t> part_total;
   start.resize(key_count + 1);
-  order.resize(m);
 #pragma omp parallel if (parallel)
   {
     const std::size_t parts = static_cast<std::size_t>(omp_get_num_threads());
@@ -74,32 +75,16 @@ void counting_sort(std::span<const std::uint32_t> keys, std::size_t key_count, b
 #pragma omp barrier
     for (std::size_t k = k_begin; k < k_end; ++k) {
       const std::uint32_t c = keys[k];
-      order[start[c] + mine[c]++] = static_cast<std::uint32_t>(k);
+      place(static_cast<std::uint32_t>(k), start[c] + mine[c]++);
     }
   }
 }
 
-// v[k] += v[k - 1] for k = 1 .. size - 1 (a prefix sum in place): each thread sums its
-// contiguous part, then adds the totals of the parts before it.
-void prefix_sum(std::vector<std::uint32_t>& v, bool parallel) {
-  std::vector<std::uint32_t> part_total;
-#pragma omp parallel if (parallel)
-  {
-    const std::size_t parts = static_cast<std::size_t>(omp_get_num_threads());
-    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
-#pragma omp single
-    part_total.resize(parts);
-    const std::size_t begin = part_begin(v.size(), parts, t);
-    const std::size_t end = part_begin(v.size(), parts, t + 1);
-    std::uint32_t sum = 0;
-    for (std::size_t k = begin; k < end; ++k) sum += v[k];
-    part_total[t] = sum;
-#pragma omp barrier
-    sum = 0;
-    for (std::size_t u = 0; u < t; ++u) sum += part_total[u];
-    for (std::size_t k = begin; k < end; ++k) v[k] = sum += v[k];
-  }
-}
+// A candidate pair of particle indices, lower < higher.
+struct IndexPair {
+  std::uint32_t lower;
+  std::uint32_t higher;
+};
 
 // A sphere as the pair scan reads it, stored in cell order so that a cell's spheres are
 // contiguous.
@@ -135,9 +120,10 @@ struct Grid {
 // long as the whole pair scan.
 struct Workspace {
   Grid grid;
-  std::vector<std::uint32_t> cell_index;  // cell of each particle
-  std::vector<std::uint32_t> counts;      // scratch of counting_sort
-  std::vector<std::vector<std::uint32_t>> block_partners;
+  std::vector<std::uint32_t> cell_index;            // cell of each particle
+  std::vector<std::uint32_t> counts;                // scratch of counting_sort
+  std::vector<std::vector<IndexPair>> block_pairs;  // pairs found by each block of slots
+  std::vector<std::uint32_t> lower, higher;         // every pair's indices, in block order
 };
 
 // Steps 1–2 of the build: bounding box, cell size, parallel counting sort of the spheres into
@@ -200,7 +186,9 @@ void make_grid(const std::vector<Vec3>& x, const std::vector<double>& radius,
     int cx, cy, cz;
     ws.cell_index[i] = static_cast<std::uint32_t>(g.cell_of(x[i], cx, cy, cz));
   }
-  counting_sort(ws.cell_index, n_cells, parallel, g.cell_start, g.items, ws.counts);
+  g.items.resize(x.size());
+  counting_sort(ws.cell_index, n_cells, parallel, g.cell_start, ws.counts,
+                [&](std::uint32_t k, std::uint32_t s) { g.items[s] = k; });
   g.slot.resize(x.size());
   g.body.resize(x.size());
 #pragma omp parallel for schedule(static) if (parallel)
@@ -218,11 +206,11 @@ void build_neighbor_list(const std::vector<Vec3>& x, const std::vector<double>& 
   const std::size_t n = x.size();
   out.skin = skin;
   out.x_at_build = x;
-  out.row_start.assign(n + 1, 0);
   out.partner.clear();
   if (n == 0) {
+    out.row_start.assign(1, 0);
     out.in_start.assign(1, 0);
-    out.in_pair.clear();
+    out.share_slot.clear();
     return;
   }
   const bool parallel = n > static_cast<std::size_t>(kMinParallel);
@@ -232,23 +220,25 @@ void build_neighbor_list(const std::vector<Vec3>& x, const std::vector<double>& 
   const Grid& g = ws.grid;
 
   // Step 3: the slots (spheres in cell order) are cut into fixed blocks, scanned by the threads
-  // in any order; each block keeps its rows in slot order, and every row is then copied to its
-  // particle's place, so the list is the same for any thread count and schedule. Scanning in cell
-  // order keeps the neighbourhood of consecutive spheres in cache; the three cells of a row of
-  // the 3×3×3 neighbourhood are consecutive, so their spheres are one contiguous run of slots.
+  // in any order. Each unordered pair is tested once, from its lower slot: the scan of slot s
+  // looks only at the slots after it in its 3×3×3 neighbourhood (half the distance tests of a
+  // scan of the whole neighbourhood), and a pair found is written as (lower, higher) particle
+  // index into its block's buffer. Scanning in cell order keeps the neighbourhood of
+  // consecutive spheres in cache; the three cells of a row of the neighbourhood are consecutive,
+  // so their spheres are one contiguous run of slots.
   const std::size_t block_size = 256;
   const std::size_t n_blocks = (n + block_size - 1) / block_size;
-  std::vector<std::vector<std::uint32_t>>& block_partners = ws.block_partners;
-  block_partners.resize(n_blocks);
+  std::vector<std::vector<IndexPair>>& block_pairs = ws.block_pairs;
+  block_pairs.resize(n_blocks);
   const std::ptrdiff_t n_blocks_signed = static_cast<std::ptrdiff_t>(n_blocks);
 #pragma omp parallel if (parallel)
   {
-    std::vector<std::uint32_t> row;  // candidates of one sphere, written before they are tested
+    std::vector<IndexPair> row;  // candidates of one sphere, written before they are tested
 #pragma omp for schedule(dynamic, 1)
     for (std::ptrdiff_t b = 0; b < n_blocks_signed; ++b) {
       const std::size_t begin = static_cast<std::size_t>(b) * block_size;
       const std::size_t end = std::min(n, begin + block_size);
-      std::vector<std::uint32_t>& mine = block_partners[static_cast<std::size_t>(b)];
+      std::vector<IndexPair>& mine = block_pairs[static_cast<std::size_t>(b)];
       mine.clear();
       std::array<std::pair<std::uint32_t, std::uint32_t>, 9> runs;
       std::size_t n_runs = 0, cell = std::numeric_limits<std::size_t>::max();
@@ -275,42 +265,53 @@ void build_neighbor_list(const std::vector<Vec3>& x, const std::vector<double>& 
         const double reach = p.radius + skin;
         const std::uint32_t own = g.body[s];
         const std::uint32_t self = g.items[s];
+        const auto after_self = static_cast<std::uint32_t>(s + 1);
         std::size_t found = 0;
         for (std::size_t r = 0; r < n_runs; ++r) {
-          for (std::uint32_t t = runs[r].first; t < runs[r].second; ++t) {
+          for (std::uint32_t t = std::max(runs[r].first, after_self); t < runs[r].second; ++t) {
             const Slot& q = g.slot[t];
             const double cut = reach + q.radius;
             const std::uint32_t j = g.items[t];
             // Branch-free: the candidate is always written, and kept by advancing the count.
-            const bool keep = (j > self) & (norm2(q.x - p.x) < cut * cut) &
-                              ((own == kFreeBody) | (g.body[t] != own));
-            row[found] = j;
+            const bool keep =
+                (norm2(q.x - p.x) < cut * cut) & ((own == kFreeBody) | (g.body[t] != own));
+            row[found] = {std::min(self, j), std::max(self, j)};
             found += keep;
           }
         }
-        std::sort(row.begin(), row.begin() + static_cast<std::ptrdiff_t>(found));
         mine.insert(mine.end(), row.begin(), row.begin() + static_cast<std::ptrdiff_t>(found));
-        out.row_start[self + 1] = static_cast<std::uint32_t>(found);
       }
     }
   }
-  prefix_sum(out.row_start, parallel);
-  out.partner.resize(out.row_start[n]);
+  // The pairs in rows by their lower index (a counting sort over the blocks in block order, so
+  // the same for any thread count), then each row sorted by partner: the list depends only on
+  // the set of pairs.
+  std::vector<std::uint32_t> block_start(n_blocks + 1, 0);
+  for (std::size_t b = 0; b < n_blocks; ++b)
+    block_start[b + 1] = block_start[b] + static_cast<std::uint32_t>(block_pairs[b].size());
+  std::vector<std::uint32_t>&lower = ws.lower, &higher = ws.higher;
+  lower.resize(block_start[n_blocks]);
+  higher.resize(block_start[n_blocks]);
 #pragma omp parallel for schedule(static) if (parallel)
   for (std::ptrdiff_t b = 0; b < n_blocks_signed; ++b) {
-    const std::size_t begin = static_cast<std::size_t>(b) * block_size;
-    const std::size_t end = std::min(n, begin + block_size);
-    auto from = block_partners[static_cast<std::size_t>(b)].begin();
-    for (std::size_t s = begin; s < end; ++s) {
-      const std::uint32_t i = g.items[s];
-      const std::uint32_t length = out.row_start[i + 1] - out.row_start[i];
-      std::copy(from, from + length, out.partner.begin() + out.row_start[i]);
-      from += length;
+    const std::vector<IndexPair>& mine = block_pairs[static_cast<std::size_t>(b)];
+    for (std::size_t k = 0; k < mine.size(); ++k) {
+      lower[block_start[b] + k] = mine[k].lower;
+      higher[block_start[b] + k] = mine[k].higher;
     }
   }
+  out.partner.resize(lower.size());
+  counting_sort(lower, n, parallel, out.row_start, ws.counts,
+                [&](std::uint32_t k, std::uint32_t s) { out.partner[s] = higher[k]; });
+  const std::ptrdiff_t n_signed = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static) if (parallel)
+  for (std::ptrdiff_t i = 0; i < n_signed; ++i)
+    std::sort(out.partner.begin() + out.row_start[i], out.partner.begin() + out.row_start[i + 1]);
 
   // Step 4: the transpose, by a counting sort on the partner; i stays ascending in each row.
-  counting_sort(out.partner, n, parallel, out.in_start, out.in_pair, ws.counts);
+  out.share_slot.resize(out.partner.size());
+  counting_sort(out.partner, n, parallel, out.in_start, ws.counts,
+                [&](std::uint32_t k, std::uint32_t s) { out.share_slot[k] = s; });
 }
 
 bool neighbor_list_outdated(const std::vector<Vec3>& x, const NeighborList& list) {

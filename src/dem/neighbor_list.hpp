@@ -15,14 +15,15 @@ namespace chutewear {
 /// Half list of candidate pairs (i < j) whose surfaces are closer than the skin, in CSR form:
 /// the partners of i are partner[row_start[i] .. row_start[i+1]), sorted ascending. The
 /// transpose (pairs in which j is the partner) is kept too, so per-particle sums can run in a
-/// fixed order whatever the thread count.
+/// fixed order whatever the thread count: pair k is entry share_slot[k] of the transpose, whose
+/// row of j is in_start[j] .. in_start[j+1], i ascending.
 struct NeighborList {
-  std::vector<std::uint32_t> row_start;  ///< size n + 1
-  std::vector<std::uint32_t> partner;    ///< j of each pair, j > i
-  std::vector<std::uint32_t> in_start;   ///< size n + 1, rows of the transpose
-  std::vector<std::uint32_t> in_pair;    ///< pair indices k with partner[k] == j, i ascending
-  std::vector<Vec3> x_at_build;          ///< positions when the list was built
-  double skin = 0.0;                     ///< m
+  std::vector<std::uint32_t> row_start;   ///< size n + 1
+  std::vector<std::uint32_t> partner;     ///< j of each pair, j > i
+  std::vector<std::uint32_t> in_start;    ///< size n + 1, rows of the transpose
+  std::vector<std::uint32_t> share_slot;  ///< position of each pair k in the transpose
+  std::vector<Vec3> x_at_build;           ///< positions when the list was built
+  double skin = 0.0;                      ///< m
 
   std::size_t pair_count() const { return partner.size(); }
   std::size_t particle_count() const { return x_at_build.size(); }

@@ -3,6 +3,7 @@
 
 #include <omp.h>
 #include <algorithm>
+#include <bit>
 
 #include <cmath>
 #include <cstddef>
@@ -54,9 +55,11 @@ Solver::Solver(World& world, SolverSettings settings, SolverState state,
       state_.mesh_springs.keeps_rolling = rolling;
   const std::size_t pairs = list_.pair_count(), walls = world_.walls.size() * p.size();
   if (state_.pair_touching.size() != pairs || !state_.pair_springs.fits(pairs) ||
-      state_.pair_share.size() != pairs || state_.wall_touching.size() != walls ||
-      !state_.wall_springs.fits(walls))
+      state_.wall_touching.size() != walls || !state_.wall_springs.fits(walls))
     throw RunError("checkpoint: contact state does not match the neighbour list or the walls");
+  // The shares are not saved: pass 1 rewrites those of the touching pairs before they are read.
+  state_.pair_share.assign(pairs, PartnerShare{});
+  find_near_walls();
   const std::size_t candidates = state_.mesh_candidates.size();
   // Without meshes the candidate state stays empty.
   const std::size_t rows = world_.meshes.empty() ? 0 : p.size() + 1;
@@ -96,7 +99,7 @@ void Solver::rebuild_neighbors() {
   // first, so that they do not coexist with the new list (lower peak memory).
   std::vector<PartnerShare>().swap(state_.pair_share);
   std::vector<std::uint32_t>().swap(list_.in_start);
-  std::vector<std::uint32_t>().swap(list_.in_pair);
+  std::vector<std::uint32_t>().swap(list_.share_slot);
   std::vector<Vec3>().swap(list_.x_at_build);
   NeighborList fresh;
   build_neighbor_list(p.x, p.radius, state_.skin, fresh, p.body);
@@ -123,8 +126,38 @@ void Solver::rebuild_neighbors() {
   list_ = std::move(fresh);
   state_.pair_springs = std::move(springs);
   state_.pair_touching = std::move(touching);
-  state_.pair_share.resize(list_.pair_count());
+  state_.pair_share.resize(list_.pair_count());  // +0 until pass 1 writes the touching ones
+  find_near_walls();
   ++state_.rebuilds;
+}
+
+// A sphere moves at most skin/2 between rebuilds (neighbor_list_outdated) and planes do not
+// move, so a plane farther than the skin from a sphere's surface now cannot touch it before the
+// next rebuild: the force loop skips it. Its contact state is ended here, as the force loop
+// would have at its next evaluation (the sphere is not touching it), so the state is the same.
+void Solver::find_near_walls() {
+  const Particles& p = world_.particles;
+  const std::size_t n = p.size();
+  const std::size_t masked = std::min(world_.walls.size(), kMaskedWalls);
+  const double reach = list_.skin;
+  near_walls_.resize(n);
+  const std::ptrdiff_t n_signed = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static) if (n_signed > kMinParallel)
+  for (std::ptrdiff_t i = 0; i < n_signed; ++i) {
+    std::uint64_t near = 0;
+    for (std::size_t w = 0; w < masked; ++w) {
+      if (world_.walls[w].contact(p.x[i], p.radius[i]).overlap > -reach) {
+        near |= std::uint64_t{1} << w;
+        continue;
+      }
+      const std::size_t slot = w * n + static_cast<std::size_t>(i);
+      if (state_.wall_touching[slot]) {
+        state_.wall_touching[slot] = 0;
+        state_.wall_springs.set(slot, ContactHistory{});
+      }
+    }
+    near_walls_[i] = near;
+  }
 }
 
 void Solver::renumber_wall_state(const std::vector<std::int64_t>& new_index, std::size_t n_new) {
@@ -446,6 +479,7 @@ void Solver::own_contacts(const Rolling& rolling, double dt) {
           if (state_.pair_touching[k]) {
             state_.pair_touching[k] = 0;
             state_.pair_springs.set(k, ContactHistory{});
+            state_.pair_share[list_.share_slot[k]] = PartnerShare{};
           }
           continue;
         }
@@ -479,9 +513,10 @@ void Solver::own_contacts(const Rolling& rolling, double dt) {
             evaluate_contact(c, mt.pair(p.material[i], p.material[j]), opt, rolling, dt, h);
         f += r.force;
         t += r.torque_i;
-        state_.pair_share[k] = PartnerShare{r.force, r.torque_j};
+        state_.pair_share[list_.share_slot[k]] = PartnerShare{r.force, r.torque_j};
       }
-      for (std::size_t w = 0; w < world_.walls.size(); ++w) {
+      // Only the planes that were within the skin at the last rebuild (find_near_walls).
+      const auto plane_contact = [&](std::size_t w) {
         const PlaneWall& wall = world_.walls[w];
         const std::size_t slot = w * n_particles + i;
         const WallContactPoint wc = wall.contact(xi, ri);
@@ -490,7 +525,7 @@ void Solver::own_contacts(const Rolling& rolling, double dt) {
             state_.wall_touching[slot] = 0;
             state_.wall_springs.set(slot, ContactHistory{});
           }
-          continue;
+          return;
         }
         state_.wall_touching[slot] = 1;
         ++wall_touching;
@@ -510,7 +545,10 @@ void Solver::own_contacts(const Rolling& rolling, double dt) {
             evaluate_contact(c, mt.pair(p.material[i], wall.material), opt, rolling, dt, h);
         f += r.force;
         t += r.torque_i;
-      }
+      };
+      for (std::uint64_t near = near_walls_[i]; near != 0; near &= near - 1)
+        plane_contact(static_cast<std::size_t>(std::countr_zero(near)));
+      for (std::size_t w = kMaskedWalls; w < world_.walls.size(); ++w) plane_contact(w);
       if (!world_.meshes.empty()) mesh_touching += mesh_contacts(i, rolling, dt, f, t);
       p.force[i] = f;
       p.torque[i] = t;
@@ -654,7 +692,11 @@ void Solver::commit_mesh_records(double dt) {
 }
 
 // Pass 2, per particle: gravity and the shares of the pairs in which it is the partner, in the
-// transposed list's order (fixed, so the sum does not depend on the thread count).
+// transposed list's order (fixed, so the sum does not depend on the thread count). The shares
+// are stored in that order, so this pass reads them front to back, every entry: a pair that does
+// not touch holds +0, and adding +0 leaves a sum unchanged bit for bit unless the sum is −0,
+// which these sums never are (each starts from +0 in pass 1, and x + y is −0 only when both
+// are −0).
 void Solver::gather_partner_shares() {
   Particles& p = world_.particles;
   const Vec3 g = world_.gravity;
@@ -667,10 +709,8 @@ void Solver::gather_partner_shares() {
       Vec3 f = p.body[i] == kFreeBody ? p.force[i] + p.mass[i] * g : p.force[i];
       Vec3 t = p.torque[i];
       for (std::uint32_t s = list_.in_start[i]; s < list_.in_start[i + 1]; ++s) {
-        const std::uint32_t k = list_.in_pair[s];
-        if (!state_.pair_touching[k]) continue;
-        f -= state_.pair_share[k].force;
-        t += state_.pair_share[k].torque;
+        f -= state_.pair_share[s].force;
+        t += state_.pair_share[s].torque;
       }
       p.force[i] = f;
       p.torque[i] = t;

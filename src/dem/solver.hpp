@@ -58,9 +58,9 @@ struct PartnerShare {
 };
 
 /// Everything besides the World that the solver carries from step to step (saved in
-/// checkpoints). Pair arrays are indexed like the neighbour list; wall arrays wall-major,
-/// [w * n + i]. Shares of non-touching pairs are stale and never read; histories are cleared
-/// when a contact ends.
+/// checkpoints, except the shares). Pair arrays are indexed like the neighbour list, but the
+/// shares like its transpose (NeighborList::share_slot), +0 for a pair that does not touch;
+/// wall arrays wall-major, [w * n + i]. Histories are cleared when a contact ends.
 struct SolverState {
   double time = 0.0;  ///< s
   std::uint64_t steps = 0;
@@ -122,6 +122,12 @@ class Solver {
 
  private:
   void rebuild_neighbors();
+  /// Marks per sphere the plane walls within the skin of its surface (the others cannot touch
+  /// it before the next rebuild) and ends its contact state with the others. After each build
+  /// of the neighbour list.
+  void find_near_walls();
+  /// Plane walls beyond this many are checked for every sphere at every step.
+  static constexpr std::size_t kMaskedWalls = 64;
   /// Puts the world's spheres and bodies in Morton order (at the start of a rebuild, when due)
   /// and renumbers every per-sphere state the solver keeps: the pair list with its histories
   /// (a pair whose ends swap gets its history negated), the wall and mesh contact state.
@@ -167,13 +173,14 @@ class Solver {
   SolverSettings settings_;
   SolverState state_;
   NeighborList list_;
-  std::vector<Vec3> spin_axis_;      // ω/|ω| per particle, refreshed at each force evaluation
-  std::vector<MeshPose> poses_;      // of each mesh at the current force evaluation
-  MeshCandidateFinder mesh_finder_;  // keeps the meshes' grids between candidate builds
-  TimedBlocks contact_blocks_;       // the threads' shares of the contact loop,
-  TimedBlocks gather_blocks_;        // of the partner-share gather
-  TimedBlocks commit_blocks_;        // and of the wall-record commit (by triangle)
-  double force_time_ = 0.0;          // time of the forces being computed (deforming walls) [s]
+  std::vector<Vec3> spin_axis_;  // ω/|ω| per particle, refreshed at each force evaluation
+  std::vector<std::uint64_t> near_walls_;  // per sphere, bit w: plane w is within the skin
+  std::vector<MeshPose> poses_;            // of each mesh at the current force evaluation
+  MeshCandidateFinder mesh_finder_;        // keeps the meshes' grids between candidate builds
+  TimedBlocks contact_blocks_;             // the threads' shares of the contact loop,
+  TimedBlocks gather_blocks_;              // of the partner-share gather
+  TimedBlocks commit_blocks_;              // and of the wall-record commit (by triangle)
+  double force_time_ = 0.0;  // time of the forces being computed (deforming walls) [s]
   std::vector<WallContactRecord> mesh_records_;  // per mesh candidate, this step's (transient)
   // The candidates by triangle: triangles of all meshes numbered mesh after mesh from
   // triangle_offset_[m]; those of triangle g are by_triangle_[by_triangle_start_[g] …

@@ -43,7 +43,7 @@ void Solver::sort_particles() {
   // build positions are rewritten by the rebuild and dropped first.
   std::vector<PartnerShare>().swap(state_.pair_share);
   std::vector<std::uint32_t>().swap(list_.in_start);
-  std::vector<std::uint32_t>().swap(list_.in_pair);
+  std::vector<std::uint32_t>().swap(list_.share_slot);
   std::vector<Vec3>().swap(list_.x_at_build);
   if (!list_.row_start.empty()) {
     struct Entry {

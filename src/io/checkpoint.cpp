@@ -18,7 +18,9 @@ namespace chutewear {
 namespace {
 
 constexpr char kMagic[8] = "CHWCKPT";
-constexpr std::uint32_t kVersion = kWearModelFieldsVersion;
+// Version 11 no longer holds the solver's partner shares (rewritten before they are read).
+constexpr std::uint32_t kNoSharesVersion = 11;
+constexpr std::uint32_t kVersion = kNoSharesVersion;
 // The oldest version still read: version 9 lacks only the per-triangle fields added since
 // (field_table.hpp), which then start empty (a case without those wear models).
 constexpr std::uint32_t kOldestVersion = 9;
@@ -46,6 +48,7 @@ void triangle_fields(Archive& a, F& f, std::uint32_t version);
 class Writer {
  public:
   explicit Writer(std::ostream& out) : out_(out) {}
+  static constexpr std::uint32_t version = kVersion;
   template <class T>
   void operator()(const T& v) {
     static_assert(std::is_trivially_copyable_v<T>);
@@ -197,7 +200,10 @@ void fields(Archive& a, C& c) {
   a(s.pair_touching);
   a(s.pair_springs.shear);
   a(s.pair_springs.rolling);
-  a(s.pair_share);
+  if (a.version < kNoSharesVersion) {
+    std::vector<PartnerShare> discarded;  // versions 9–10 (the solver starts them at +0)
+    a(discarded);
+  }
   a(s.wall_touching);
   a(s.wall_springs.shear);
   a(s.wall_springs.rolling);

@@ -26,7 +26,6 @@ Checkpoint sample() {
   c.solver.pair_touching = {1, 0};
   c.solver.pair_springs.shear = {{1e-6, 0, 0}, {}};
   c.solver.pair_springs.rolling = {{0, 2e-9, 0}, {}};
-  c.solver.pair_share = {{{1, 2, 3}, {4, 5, 6}}, {}};
   c.neighbor_positions = c.particles.x;
   c.frames_written = 6;
   c.rows_written = 11;
@@ -50,7 +49,6 @@ TEST(Checkpoint, RoundTripsEveryField) {
   EXPECT_EQ(b.solver.pair_touching, a.solver.pair_touching);
   EXPECT_EQ(b.solver.pair_springs.shear, a.solver.pair_springs.shear);
   EXPECT_EQ(b.solver.pair_springs.rolling, a.solver.pair_springs.rolling);
-  EXPECT_EQ(b.solver.pair_share[0].torque, a.solver.pair_share[0].torque);
   EXPECT_EQ(b.pvd_frames, a.pvd_frames);
   EXPECT_EQ(b.rows_written, 11u);
   std::filesystem::remove(path);
@@ -108,11 +106,19 @@ TEST(Checkpoint, FieldTableRoundTrips) {
   std::filesystem::remove(path);
 }
 
-// A checkpoint of format version 9 (before the wear models' fields) still reads: the fields added
-// since start empty. The version-9 file is the version-10 one without those two empty vectors
-// (their 8-byte counts after last_window_length), with version 9 and its hash (FNV-1a, the same
-// as fingerprint()).
-TEST(Checkpoint, VersionNineStillReads) {
+// Checkpoints of format versions 9 and 10 still read. Version 10 is version 11 with the
+// solver's partner shares (a vector after the pair springs, which the reader skips); version 9
+// is version 10 without the wear models' two per-triangle fields (their empty vectors' 8-byte
+// counts after last_window_length), whose fields then start empty. Each file is made from a
+// version-11 one by editing its bytes, with the version and the hash (FNV-1a, the same as
+// fingerprint()) rewritten.
+std::string with_version(std::string bytes, std::uint32_t version) {
+  bytes.replace(8, sizeof version, reinterpret_cast<const char*>(&version), sizeof version);
+  const std::uint64_t h = fingerprint(bytes);
+  return bytes.append(reinterpret_cast<const char*>(&h), sizeof h);
+}
+
+TEST(Checkpoint, VersionsNineAndTenStillRead) {
   const std::string path = testing::TempDir() + "/chw_ckpt_v9.bin";
   Checkpoint a = sample();
   TriangleFields f(2);
@@ -126,16 +132,31 @@ TEST(Checkpoint, VersionNineStillReads) {
     bytes.assign(std::istreambuf_iterator<char>(in), {});
   }
   bytes.resize(bytes.size() - 8);  // the hash
+  // Version 10: two shares (count, then 2 × 48 bytes) behind the rolling springs, whose last
+  // element is the sample's {0, 0, 0} after {0, 2e-9, 0}.
+  const Vec3 rolling_first = a.solver.pair_springs.rolling[0];
+  const std::string springs_end(reinterpret_cast<const char*>(&rolling_first), sizeof(Vec3));
+  const auto springs_at = bytes.find(springs_end);
+  ASSERT_NE(springs_at, std::string::npos);
+  const std::vector<PartnerShare> shares = {{{1, 2, 3}, {4, 5, 6}}, {}};
+  const std::uint64_t share_count = shares.size();
+  const std::string share_bytes =
+      std::string(reinterpret_cast<const char*>(&share_count), sizeof share_count) +
+      std::string(reinterpret_cast<const char*>(shares.data()),
+                  shares.size() * sizeof(PartnerShare));
+  bytes.insert(springs_at + 2 * sizeof(Vec3), share_bytes);
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << with_version(bytes, 10);
+  const Checkpoint b10 = read_checkpoint(path);
+  EXPECT_EQ(b10.solver.pair_springs.rolling, a.solver.pair_springs.rolling);
+  EXPECT_EQ(b10.solver.mesh_fields[0].wear_volume, f.wear_volume);
+  EXPECT_EQ(b10.neighbor_positions, a.neighbor_positions);
+  // Version 9: without the two empty per-triangle vectors.
   const std::string marker(reinterpret_cast<const char*>(&f.last_window_length), sizeof(double));
   const auto at = bytes.find(marker);
   ASSERT_NE(at, std::string::npos);
   ASSERT_EQ(bytes.substr(at + 8, 16), std::string(16, '\0'));
   bytes.erase(at + 8, 16);
-  const std::uint32_t v9 = 9;
-  bytes.replace(8, sizeof v9, reinterpret_cast<const char*>(&v9), sizeof v9);
-  const std::uint64_t h = fingerprint(bytes);
-  bytes.append(reinterpret_cast<const char*>(&h), sizeof h);
-  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << with_version(bytes, 9);
   const Checkpoint b = read_checkpoint(path);
   ASSERT_EQ(b.solver.mesh_fields.size(), 1u);
   EXPECT_EQ(b.solver.mesh_fields[0].wear_volume, f.wear_volume);
@@ -143,17 +164,12 @@ TEST(Checkpoint, VersionNineStillReads) {
   EXPECT_TRUE(b.solver.mesh_fields[0].erosion_volume.empty());
   EXPECT_EQ(b.neighbor_positions, a.neighbor_positions);  // what follows is read in step
   // Version 8 is refused with the versions this build reads.
-  const std::uint32_t v8 = 8;
-  bytes.resize(bytes.size() - 8);
-  bytes.replace(8, sizeof v8, reinterpret_cast<const char*>(&v8), sizeof v8);
-  const std::uint64_t h8 = fingerprint(bytes);
-  bytes.append(reinterpret_cast<const char*>(&h8), sizeof h8);
-  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << with_version(bytes, 8);
   try {
     read_checkpoint(path);
     ADD_FAILURE() << "version 8 was read";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("format version 8 (this build reads 9 to 10)"),
+    EXPECT_NE(std::string(e.what()).find("format version 8 (this build reads 9 to 11)"),
               std::string::npos)
         << e.what();
   }

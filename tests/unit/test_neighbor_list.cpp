@@ -103,20 +103,26 @@ TEST(NeighborList, TransposeListsEveryPairOnceInOrder) {
   const Cloud c = random_cloud(800, 0.001, 0.003, 9, 0.05);
   NeighborList l;
   build_neighbor_list(c.x, c.r, 0.001, l);
-  std::set<std::uint32_t> seen;
+  ASSERT_EQ(l.share_slot.size(), l.pair_count());
+  // Invert the slots: every position of the transpose holds exactly one pair.
+  std::vector<std::int64_t> pair_at(l.pair_count(), -1);
+  for (std::uint32_t k = 0; k < l.pair_count(); ++k) {
+    ASSERT_LT(l.share_slot[k], l.pair_count());
+    EXPECT_EQ(pair_at[l.share_slot[k]], -1);
+    pair_at[l.share_slot[k]] = k;
+  }
   for (std::uint32_t j = 0; j + 1 < l.in_start.size(); ++j) {
     std::uint32_t previous_i = 0;
     for (std::uint32_t s = l.in_start[j]; s < l.in_start[j + 1]; ++s) {
-      const std::uint32_t k = l.in_pair[s];
+      const auto k = static_cast<std::uint32_t>(pair_at[s]);
       EXPECT_EQ(l.partner[k], j);
       const auto row = std::upper_bound(l.row_start.begin(), l.row_start.end(), k) - 1;
       const std::uint32_t i = static_cast<std::uint32_t>(row - l.row_start.begin());
       EXPECT_GE(i, previous_i);
       previous_i = i;
-      EXPECT_TRUE(seen.insert(k).second);
     }
   }
-  EXPECT_EQ(seen.size(), l.pair_count());
+  EXPECT_EQ(l.in_start.back(), l.pair_count());
 }
 
 TEST(NeighborList, SameListForAnyThreadCount) {
@@ -130,7 +136,7 @@ TEST(NeighborList, SameListForAnyThreadCount) {
   EXPECT_EQ(one.partner, two.partner);
   EXPECT_EQ(one.row_start, two.row_start);
   EXPECT_EQ(one.in_start, two.in_start);
-  EXPECT_EQ(one.in_pair, two.in_pair);
+  EXPECT_EQ(one.share_slot, two.share_slot);
   const ClumpCloud clumps = random_clumps(1500, 6, 0.08);
   NeighborList clumps_one, clumps_three;
   omp_set_num_threads(1);
@@ -140,7 +146,7 @@ TEST(NeighborList, SameListForAnyThreadCount) {
   EXPECT_EQ(clumps_one.partner, clumps_three.partner);
   EXPECT_EQ(clumps_one.row_start, clumps_three.row_start);
   EXPECT_EQ(clumps_one.in_start, clumps_three.in_start);
-  EXPECT_EQ(clumps_one.in_pair, clumps_three.in_pair);
+  EXPECT_EQ(clumps_one.share_slot, clumps_three.share_slot);
   omp_set_num_threads(threads);
 }
 
