@@ -96,6 +96,10 @@ class TriangleGrid {
 
 bool near(const TriangleMesh& mesh, std::uint32_t t, const Vec3& xb, double reach) {
   const auto c = mesh.corners(TriangleId(t));
+  // A triangle is no nearer than its plane: most triangles of a cell are rejected by this one
+  // dot product before the closest-point search.
+  const double height = dot(xb - c[0], mesh.normal(TriangleId(t)));
+  if (!(std::abs(height) < reach)) return false;
   return norm2(closest_point_on_triangle(xb, c[0], c[1], c[2]).point - xb) < reach * reach;
 }
 

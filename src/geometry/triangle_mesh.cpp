@@ -396,11 +396,6 @@ TriangleMesh build_mesh_from_facets(std::string name,
   return build_mesh(std::move(name), std::move(vertices), std::move(triangles), options);
 }
 
-std::array<Vec3, 3> TriangleMesh::corners(TriangleId t) const {
-  const Triangle& tri = triangles_[index(t)];
-  return {vertices_[tri[0]], vertices_[tri[1]], vertices_[tri[2]]};
-}
-
 double TriangleMesh::total_area() const {
   return std::accumulate(areas_.begin(), areas_.end(), 0.0);
 }

@@ -80,7 +80,10 @@ class TriangleMesh {
   /// Vertex indices of triangle t.
   const Triangle& triangle(TriangleId t) const { return triangles_[index(t)]; }
   /// Corner points of triangle t [m].
-  std::array<Vec3, 3> corners(TriangleId t) const;
+  std::array<Vec3, 3> corners(TriangleId t) const {
+    const Triangle& tri = triangles_[index(t)];
+    return {vertices_[tri[0]], vertices_[tri[1]], vertices_[tri[2]]};
+  }
   /// Unit normal of triangle t, (v1 − v0) × (v2 − v0) normalised: the side particles are on.
   const Vec3& normal(TriangleId t) const { return normals_[index(t)]; }
   /// Area of triangle t [m²].
