@@ -314,15 +314,8 @@ void build_neighbor_list(const std::vector<Vec3>& x, const std::vector<double>& 
                 [&](std::uint32_t k, std::uint32_t s) { out.share_slot[k] = s; });
 }
 
-bool neighbor_list_outdated(const std::vector<Vec3>& x, const NeighborList& list) {
-  if (x.size() != list.x_at_build.size()) return true;
-  const double limit2 = 0.25 * list.skin * list.skin;
-  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(x.size());
-  int outdated = 0;
-#pragma omp parallel for schedule(static) reduction(| : outdated) if (n > kMinParallel)
-  for (std::ptrdiff_t i = 0; i < n; ++i)
-    if (norm2(x[i] - list.x_at_build[i]) > limit2) outdated = 1;
-  return outdated != 0;
+bool neighbor_list_outdated(double largest_moved2, const NeighborList& list) {
+  return largest_moved2 > 0.25 * list.skin * list.skin;
 }
 
 std::vector<std::pair<std::uint32_t, std::uint32_t>> brute_force_pairs(

@@ -37,9 +37,10 @@ struct NeighborList {
 void build_neighbor_list(const std::vector<Vec3>& x, const std::vector<double>& radius, double skin,
                          NeighborList& out, std::span<const std::uint32_t> body = {});
 
-/// True when some particle has moved more than skin/2 since the list was built, so a pair may
-/// have come into contact unseen (the classic Verlet criterion).
-bool neighbor_list_outdated(const std::vector<Vec3>& x, const NeighborList& list);
+/// True when the sphere that moved farthest since the list was built (`largest_moved2`, the
+/// square of its displacement) moved more than skin/2, so a pair may have come into contact
+/// unseen (the classic Verlet criterion). The solver measures the displacement in its drift.
+bool neighbor_list_outdated(double largest_moved2, const NeighborList& list);
 
 /// Reference O(N²) search with the same criterion and body rule, pairs (i < j) in lexicographic
 /// order.

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstddef>
 #include <optional>
+#include <tuple>
+#include <utility>
 
 #include "core/error.hpp"
 #include "dem/parallel.hpp"
@@ -38,7 +40,7 @@ Solver::Solver(World& world, SolverSettings settings) : world_(world), settings_
   rebuild_mesh_candidates(state_.time);
   // The initial forces must not advance the springs: the first step's evaluation adds the
   // tangential displacement of that step, and no time has passed yet.
-  compute_forces(state_.time, 0.0);
+  compute_forces(state_.time, 0.0, 0.0);
 }
 
 Solver::Solver(World& world, SolverSettings settings, SolverState state,
@@ -335,20 +337,26 @@ void Solver::index_candidates_by_triangle() {
 
 // The candidates hold every triangle within r + skin of a centre when they were built; they
 // stay complete while (particle displacement) + (mesh displacement) ≤ skin.
-bool Solver::mesh_candidates_outdated(double time) const {
+bool Solver::mesh_candidates_outdated(double time, double largest_moved2) const {
   if (world_.meshes.empty()) return false;
   double mesh_moved = 0.0;
   for (const MeshWall& m : world_.meshes)
     mesh_moved = std::max(mesh_moved, m.max_displacement(state_.mesh_build_time, time));
   const double allowed = state_.mesh_skin - mesh_moved;
-  if (allowed <= 0.0) return true;
+  return allowed <= 0.0 || largest_moved2 > allowed * allowed;
+}
+
+std::pair<double, double> Solver::largest_displacements() const {
   const Particles& p = world_.particles;
+  const bool meshes = !world_.meshes.empty();
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
-  double moved2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : moved2) if (n > kMinParallel)
-  for (std::ptrdiff_t i = 0; i < n; ++i)
-    moved2 = std::max(moved2, norm2(p.x[i] - state_.mesh_x_at_build[i]));
-  return moved2 > allowed * allowed;
+  double list2 = 0.0, mesh2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : list2, mesh2) if (n > kMinParallel)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    list2 = std::max(list2, norm2(p.x[i] - list_.x_at_build[i]));
+    if (meshes) mesh2 = std::max(mesh2, norm2(p.x[i] - state_.mesh_x_at_build[i]));
+  }
+  return {list2, mesh2};
 }
 
 void Solver::step() {
@@ -356,29 +364,37 @@ void Solver::step() {
   const double dt = settings_.dt;
   const double half_dt = 0.5 * dt;
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
-  // Sub-spheres of clumps have zero inverse mass and inertia: the kick leaves them alone, and
-  // drift_bodies() puts them back where their body is.
-#pragma omp parallel for schedule(static) if (n > kMinParallel)
+  const bool clumps = world_.bodies.size() > 0, meshes = !world_.meshes.empty();
+  // Kick and drift, and (without clumps) how far the spheres now are from where the neighbour
+  // list and the mesh candidates were built: one pass, one parallel region. Sub-spheres of
+  // clumps have zero inverse mass and inertia: the kick leaves them alone, and drift_bodies()
+  // puts them back where their body is, so their displacements are measured after it.
+  double list_moved2 = 0.0, mesh_moved2 = 0.0;
+#pragma omp parallel for schedule(static) \
+    reduction(max                         \
+              : list_moved2, mesh_moved2) if (n > kMinParallel)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     p.v[i] += (half_dt * p.inv_mass[i]) * p.force[i];
     p.omega[i] += (half_dt * p.inv_inertia[i]) * p.torque[i];
     p.x[i] += dt * p.v[i];
+    if (!clumps) {
+      list_moved2 = std::max(list_moved2, norm2(p.x[i] - list_.x_at_build[i]));
+      if (meshes) mesh_moved2 = std::max(mesh_moved2, norm2(p.x[i] - state_.mesh_x_at_build[i]));
+    }
   }
-  if (world_.bodies.size() > 0) {
+  if (clumps) {
     kick_bodies(half_dt);
     drift_bodies(dt);
+    std::tie(list_moved2, mesh_moved2) = largest_displacements();
   }
   const double t_new = state_.time + dt;
   for (MeshWall& m : world_.meshes) m.deform_to(t_new);
-  if (neighbor_list_outdated(p.x, list_)) rebuild_neighbors();
-  if (mesh_candidates_outdated(t_new)) rebuild_mesh_candidates(t_new);
-  compute_forces(t_new, dt);
-#pragma omp parallel for schedule(static) if (n > kMinParallel)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    p.v[i] += (half_dt * p.inv_mass[i]) * p.force[i];
-    p.omega[i] += (half_dt * p.inv_inertia[i]) * p.torque[i];
-  }
-  if (world_.bodies.size() > 0) {
+  // A rebuild may renumber the spheres (sort_particles), which leaves the largest displacement
+  // as it is.
+  if (neighbor_list_outdated(list_moved2, list_)) rebuild_neighbors();
+  if (mesh_candidates_outdated(t_new, mesh_moved2)) rebuild_mesh_candidates(t_new);
+  compute_forces(t_new, dt, half_dt);  // with the spheres' closing half kick
+  if (clumps) {
     kick_bodies(half_dt);
     drift_bodies(0.0);  // sub-sphere velocities of the new state
   }
@@ -387,13 +403,13 @@ void Solver::step() {
   ++state_.steps;
 }
 
-void Solver::compute_forces(double time, double spring_dt) {
+void Solver::compute_forces(double time, double spring_dt, double closing_half_dt) {
   force_time_ = time;
   poses_.clear();
   for (const MeshWall& m : world_.meshes) poses_.push_back(m.pose(time));
   std::visit([this, spring_dt](const auto& rolling) { own_contacts(rolling, spring_dt); },
              world_.rolling);
-  gather_partner_shares();
+  gather_partner_shares(closing_half_dt);
   if (world_.bodies.size() > 0) reduce_to_bodies();
 }
 
@@ -697,11 +713,12 @@ void Solver::commit_mesh_records(double dt) {
 // not touch holds +0, and adding +0 leaves a sum unchanged bit for bit unless the sum is −0,
 // which these sums never are (each starts from +0 in pass 1, and x + y is −0 only when both
 // are −0).
-void Solver::gather_partner_shares() {
+void Solver::gather_partner_shares(double closing_half_dt) {
   Particles& p = world_.particles;
   const Vec3 g = world_.gravity;
   const std::size_t n = p.size();
   const int threads = threads_for(n);
+  const bool kick = closing_half_dt > 0.0;
   gather_blocks_.run(n, threads, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
       // A clump's weight acts on the clump (reduce_to_bodies), not on each sub-sphere, whose
@@ -714,6 +731,12 @@ void Solver::gather_partner_shares() {
       }
       p.force[i] = f;
       p.torque[i] = t;
+      // The closing half kick of the step, while f and t are in registers (a clump's
+      // sub-sphere, of zero inverse mass, is left alone: its clump is kicked in step()).
+      if (kick) {
+        p.v[i] += (closing_half_dt * p.inv_mass[i]) * f;
+        p.omega[i] += (closing_half_dt * p.inv_inertia[i]) * t;
+      }
     }
   });
 }

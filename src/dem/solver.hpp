@@ -141,16 +141,23 @@ class Solver {
   /// Lists the mesh triangles near each particle for the meshes posed at `time`, keeping the
   /// history of candidates present before and after.
   void rebuild_mesh_candidates(double time);
-  bool mesh_candidates_outdated(double time) const;
+  /// Whether the mesh candidates must be rebuilt for the meshes posed at `time`, given the
+  /// square of the largest sphere displacement since their build.
+  bool mesh_candidates_outdated(double time, double largest_moved2) const;
+  /// The squares of the largest sphere displacements since the neighbour list's build and
+  /// since the mesh candidates' build, in one pass over the positions.
+  std::pair<double, double> largest_displacements() const;
   /// Evaluates all forces at `time`; `spring_dt` is the time over which contact springs advance
-  /// (0 for the initial evaluation, which records no wear).
-  void compute_forces(double time, double spring_dt);
+  /// (0 for the initial evaluation, which records no wear). With `closing_half_dt` > 0 (a
+  /// step) each sphere also gets its closing half kick as soon as its force is complete.
+  void compute_forces(double time, double spring_dt, double closing_half_dt);
   template <class Rolling>
   void own_contacts(const Rolling& rolling, double spring_dt);
   /// Adds the mesh contacts of particle i to f and t; returns how many touch.
   template <class Rolling>
   std::uint64_t mesh_contacts(std::size_t i, const Rolling& rolling, double dt, Vec3& f, Vec3& t);
-  void gather_partner_shares();
+  /// Pass 2: gravity and the partners' shares, then the closing half kick if closing_half_dt > 0.
+  void gather_partner_shares(double closing_half_dt);
   /// Sums the sub-spheres' forces and torques onto their clumps (PHYSICS.md A8) plus gravity.
   void reduce_to_bodies();
   /// The clump loops run in parallel by their sub-spheres' count (a clump's work is that of

@@ -199,11 +199,10 @@ TEST(NeighborList, OutdatedOnlyAfterHalfTheSkin) {
   const Cloud c = random_cloud(100, 0.001, 0.001, 7, 0.05);
   NeighborList l;
   build_neighbor_list(c.x, c.r, 0.002, l);
-  std::vector<Vec3> moved = c.x;
-  moved[3].x += 0.00099;  // just under skin/2
-  EXPECT_FALSE(neighbor_list_outdated(moved, l));
-  moved[3].x += 0.00002;
-  EXPECT_TRUE(neighbor_list_outdated(moved, l));
+  const double just_under = 0.00099, just_over = 0.00101;  // skin/2 = 0.001
+  EXPECT_FALSE(neighbor_list_outdated(just_under * just_under, l));
+  EXPECT_TRUE(neighbor_list_outdated(just_over * just_over, l));
+  EXPECT_FALSE(neighbor_list_outdated(0.0, l));
 }
 
 // The adaptive skin: the fastest sphere takes ~10 steps to cross half of it, in levels of √2
