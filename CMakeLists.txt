@@ -43,6 +43,12 @@ target_link_libraries(chutewear PUBLIC yaml-cpp Eigen3::Eigen nlohmann_json::nlo
                                        OpenMP::OpenMP_CXX)
 add_subdirectory(src)
 
+# MPI (Debian's libopenmpi-dev), optional: `mpirun chutewear sweep` and `mpirun chutewear run`
+# (app/CMakeLists.txt) and the MPI test (tests/cli). The C API through the C++ compiler (the
+# project enables no C); the deprecated C++ bindings are skipped.
+set(MPI_CXX_SKIP_MPICXX ON)
+find_package(MPI COMPONENTS CXX)
+
 add_executable(chutewear_cli)
 set_target_properties(chutewear_cli PROPERTIES OUTPUT_NAME chutewear)
 target_link_libraries(chutewear_cli PRIVATE chutewear CLI11::CLI11)

@@ -1,13 +1,9 @@
 # SPDX-License-Identifier: MIT
 target_sources(chutewear_cli PRIVATE main.cpp run_command.cpp fem_command.cpp report_command.cpp
                                      sweep_command.cpp child_process.cpp mpi_work_queue.cpp
-                                     calibrate_command.cpp omp_wait_policy.cpp)
-# MPI (Debian's libopenmpi-dev) for `mpirun chutewear sweep`; without it a sweep runs on one
-# machine and says so under mpirun.
-# The C API through the C++ compiler (the project enables no C); the deprecated C++ bindings
-# are skipped.
-set(MPI_CXX_SKIP_MPICXX ON)
-find_package(MPI COMPONENTS CXX)
+                                     calibrate_command.cpp omp_wait_policy.cpp mpi_rank_comm.cpp)
+# MPI (found in the top CMakeLists.txt) for `mpirun chutewear sweep` and `mpirun chutewear run`;
+# without it a sweep runs on one machine and a run over several ranks is refused, both saying so.
 if(MPI_CXX_FOUND)
   target_link_libraries(chutewear_cli PRIVATE MPI::MPI_CXX)
   target_compile_definitions(chutewear_cli PRIVATE CHUTEWEAR_HAVE_MPI)

@@ -10,10 +10,13 @@
 #include <fstream>
 #include <iostream>
 
+#include "app/mpi_rank_comm.hpp"
 #include "app/report_command.hpp"
 #include "core/diagnostics.hpp"
+#include "core/error.hpp"
 #include "run/case_runner.hpp"
 #include "run/chute_coupling.hpp"
+#include "run/decomposed_run.hpp"
 #include "scenarios/case_file.hpp"
 
 namespace chutewear::app {
@@ -46,18 +49,60 @@ void show_progress(const RunProgress& p, bool tty) {
   std::fflush(stderr);
 }
 
-}  // namespace
-
-int run_command(const RunArgs& args) {
-  Case c = read_case(args.case_path);
-  const std::string out_dir = args.out_dir.empty() ? "results/" + c.name : args.out_dir;
-  Diagnostics diag;
+RunOptions options_of(const RunArgs& args, const Case& c) {
   RunOptions options;
-  options.out_dir = out_dir;
+  options.out_dir = args.out_dir.empty() ? "results/" + c.name : args.out_dir;
   options.threads = args.threads;
   options.stop = &g_stop_requested;
   options.resume = args.resume;
   options.checkpoint_wall_seconds = args.checkpoint_seconds;
+  return options;
+}
+
+// `mpirun -np N chutewear run` with N > 1: one case decomposed over the ranks (docs/mpi.md).
+// Bad input is refused alike on every rank (the checks depend on the case only), rank 0 says
+// why; a failure during the run ends every rank, since the others may wait for the failed one.
+int run_decomposed_command(const RunArgs& args) {
+  MpiRankComm comm;
+  const bool root = comm.rank() == 0;
+  try {
+    Case c = read_case(args.case_path);
+    RunOptions options = options_of(args, c);
+    const std::string& out_dir = options.out_dir;
+    Diagnostics diag;
+    const bool tty = isatty(STDERR_FILENO) != 0;
+    if (root && !args.quiet) {
+      std::fprintf(stderr, "chutewear: %s, %zu particles, %d MPI ranks x %d thread(s) -> %s\n",
+                   args.case_path.c_str(), c.world.particles.size(), comm.size(), args.threads,
+                   out_dir.c_str());
+      options.on_progress = [tty](const RunProgress& p) { show_progress(p, tty); };
+    }
+    std::signal(SIGINT, request_stop);
+    std::signal(SIGTERM, request_stop);
+    const nlohmann::json summary = run_decomposed(c, options, diag, comm);
+    if (root && !args.quiet)
+      std::fprintf(stderr, "%s: %llu steps, %.3g s wall; %s/\n",
+                   summary["status"] == "interrupted" ? "interrupted" : "done",
+                   static_cast<unsigned long long>(summary["steps"].get<std::uint64_t>()),
+                   summary["wall_time"]["value"].get<double>(), out_dir.c_str());
+    return g_stop_requested.load() ? 130 : 0;
+  } catch (const InputError& e) {
+    if (root) std::cerr << "error: " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error (MPI rank " << comm.rank() << "): " << e.what() << '\n';
+    comm.abort(1);
+  }
+}
+
+}  // namespace
+
+int run_command(const RunArgs& args) {
+  if (mpi_ranks_from_environment() > 1) return run_decomposed_command(args);
+  Case c = read_case(args.case_path);
+  RunOptions options = options_of(args, c);
+  const std::string out_dir = options.out_dir;
+  Diagnostics diag;
   const bool tty = isatty(STDERR_FILENO) != 0;
   if (!args.quiet) {
     std::fprintf(stderr, "chutewear: %s, %zu particles, %d thread(s) -> %s\n",

@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "core/error.hpp"
+#include "dem/domain.hpp"
 #include "dem/parallel.hpp"
 #include "dem/rigid_body.hpp"
 #include "geometry/sphere_triangle.hpp"
@@ -26,7 +27,8 @@ double adaptive_skin(const SolverSettings& s, double max_speed) {
   return std::min(level, s.max_skin);
 }
 
-Solver::Solver(World& world, SolverSettings settings) : world_(world), settings_(settings) {
+Solver::Solver(World& world, SolverSettings settings, Domain* domain)
+    : world_(world), settings_(settings), domain_(domain) {
   if (!world_.wear.resolved(world_.meshes.size())) resolve_wear(world_);
   state_.skin = state_.mesh_skin = settings_.skin;
   const bool rolling = has_rolling_spring(world_.rolling);
@@ -87,13 +89,17 @@ Solver::Solver(World& world, SolverSettings settings, SolverState state,
 }
 
 void Solver::rebuild_neighbors() {
-  if (sort_due()) sort_particles();
+  if (domain_)
+    redistribute();
+  else if (sort_due())
+    sort_particles();
   const Particles& p = world_.particles;
   if (settings_.max_skin > settings_.skin) {
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
     double v2 = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : v2) if (n > kMinParallel)
     for (std::ptrdiff_t i = 0; i < n; ++i) v2 = std::max(v2, norm2(p.v[i]));
+    if (domain_) v2 = domain_->comm().max(v2);
     state_.skin = adaptive_skin(settings_, std::sqrt(v2));
   }
   // The merge below reads only the old rows and their state: the transpose, the build
@@ -390,9 +396,14 @@ void Solver::step() {
   const double t_new = state_.time + dt;
   for (MeshWall& m : world_.meshes) m.deform_to(t_new);
   // A rebuild may renumber the spheres (sort_particles), which leaves the largest displacement
-  // as it is.
-  if (neighbor_list_outdated(list_moved2, list_)) rebuild_neighbors();
-  if (mesh_candidates_outdated(t_new, mesh_moved2)) rebuild_mesh_candidates(t_new);
+  // as it is. A decomposed run rebuilds when some rank must, as the serial run over all spheres
+  // does.
+  bool outdated = neighbor_list_outdated(list_moved2, list_);
+  if (domain_) outdated = domain_->comm().any(outdated);
+  if (outdated) rebuild_neighbors();
+  bool mesh_outdated = mesh_candidates_outdated(t_new, mesh_moved2);
+  if (domain_) mesh_outdated = domain_->comm().any(mesh_outdated);
+  if (mesh_outdated) rebuild_mesh_candidates(t_new);
   compute_forces(t_new, dt, half_dt);  // with the spheres' closing half kick
   if (clumps) {
     kick_bodies(half_dt);
@@ -411,6 +422,7 @@ void Solver::compute_forces(double time, double spring_dt, double closing_half_d
              world_.rolling);
   gather_partner_shares(closing_half_dt);
   if (world_.bodies.size() > 0) reduce_to_bodies();
+  if (domain_) count_owned_contacts();
 }
 
 void Solver::reduce_to_bodies() {
@@ -679,6 +691,7 @@ std::uint64_t Solver::mesh_contacts(std::size_t i, const Rolling& rolling, doubl
 
 void Solver::commit_mesh_records(double dt) {
   if (world_.meshes.empty()) return;
+  if (domain_) return commit_owned_records(dt);
   const Particles& p = world_.particles;
   const std::size_t triangles = triangle_offset_.back();
   const int threads = threads_for(state_.mesh_candidates.size());

@@ -17,6 +17,8 @@
 
 namespace chutewear {
 
+class Domain;
+
 /// Numerical settings of a run.
 struct SolverSettings {
   double dt = 0.0;    ///< time step [s]
@@ -89,7 +91,10 @@ struct SolverState {
 class Solver {
  public:
   /// Takes the world by reference (it must outlive the solver) and evaluates the initial forces.
-  Solver(World& world, SolverSettings settings);
+  /// With a `domain` (it must outlive the solver), the world holds this rank's spheres of a
+  /// decomposed run (domain.hpp): the solver then sorts, counts and commits as the serial run
+  /// over all ranks does, and the caller exchanges the ghosts after each step.
+  Solver(World& world, SolverSettings settings, Domain* domain = nullptr);
   /// Resumes from a checkpoint: the world holds the saved particles, `state` the saved solver
   /// state and `neighbor_positions` the positions the saved neighbour list was built from (the
   /// list is rebuilt from them, identically). Throws RunError if they do not fit together.
@@ -128,6 +133,15 @@ class Solver {
   void find_near_walls();
   /// Plane walls beyond this many are checked for every sphere at every step.
   static constexpr std::size_t kMaskedWalls = 64;
+  /// Decomposed runs (solver_domain.cpp): hands every owned sphere with its contact state to
+  /// its owner and ghost holders and lays the received spheres out in key order, at the start
+  /// of a rebuild (with the serial run's sort, when due).
+  void redistribute();
+  /// The contact counts over all ranks, each contact counted by the owner of its sphere (of
+  /// the pair's first sphere).
+  void count_owned_contacts();
+  /// commit_mesh_records over all ranks: the owners' contacts, each triangle's in key order.
+  void commit_owned_records(double dt);
   /// Puts the world's spheres and bodies in Morton order (at the start of a rebuild, when due)
   /// and renumbers every per-sphere state the solver keeps: the pair list with its histories
   /// (a pair whose ends swap gets its history negated), the wall and mesh contact state.
@@ -178,6 +192,7 @@ class Solver {
 
   World& world_;
   SolverSettings settings_;
+  Domain* domain_ = nullptr;  // this rank's part of a decomposed run, or none
   SolverState state_;
   NeighborList list_;
   std::vector<Vec3> spin_axis_;  // ω/|ω| per particle, refreshed at each force evaluation

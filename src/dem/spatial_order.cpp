@@ -35,6 +35,24 @@ std::uint64_t morton_code(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
   return spread_bits(x) | spread_bits(y) << 1 | spread_bits(z) << 2;
 }
 
+namespace {
+// 21 bits per axis.
+constexpr double kMaxCell = 2097151.0;
+}  // namespace
+
+MortonCells morton_cells(const Vec3& lo, const Vec3& hi, double cell) {
+  // An empty box (hi < lo) leaves the cell as it is.
+  for (int d = 0; d < 3; ++d) cell = std::max(cell, (hi[d] - lo[d]) / kMaxCell);
+  return {lo, 1.0 / cell};
+}
+
+std::uint64_t MortonCells::code(const Vec3& x) const {
+  std::uint32_t c[3];
+  for (int d = 0; d < 3; ++d)
+    c[d] = static_cast<std::uint32_t>(std::clamp((x[d] - lo[d]) * inv_cell, 0.0, kMaxCell));
+  return morton_code(c[0], c[1], c[2]);
+}
+
 SphereOrder morton_order(const Particles& p, const Bodies& b, double cell) {
   // The units in the old order, each at the position that places it.
   std::vector<std::uint32_t> first;  // old index of the unit's first sphere
@@ -57,17 +75,9 @@ SphereOrder morton_order(const Particles& p, const Bodies& b, double cell) {
       lo[d] = std::min(lo[d], x[d]);
       hi[d] = std::max(hi[d], x[d]);
     }
-  // 21 bits per axis: cells grow if the box is wider than 2²¹ of them (escaped spheres).
-  constexpr double kMaxCell = 2097151.0;
-  for (int d = 0; d < 3 && !at.empty(); ++d) cell = std::max(cell, (hi[d] - lo[d]) / kMaxCell);
-  const double inv_cell = 1.0 / cell;
+  const MortonCells cells = morton_cells(lo, hi, cell);
   std::vector<std::pair<std::uint64_t, std::uint32_t>> key(at.size());
-  for (std::uint32_t u = 0; u < at.size(); ++u) {
-    std::uint32_t c[3];
-    for (int d = 0; d < 3; ++d)
-      c[d] = static_cast<std::uint32_t>(std::clamp((at[u][d] - lo[d]) * inv_cell, 0.0, kMaxCell));
-    key[u] = {morton_code(c[0], c[1], c[2]), u};
-  }
+  for (std::uint32_t u = 0; u < at.size(); ++u) key[u] = {cells.code(at[u]), u};
   std::sort(key.begin(), key.end());
 
   SphereOrder o;

@@ -27,6 +27,16 @@ struct SphereOrder {
 /// result depends only on the positions and the old order (not on the thread count).
 SphereOrder morton_order(const Particles& particles, const Bodies& bodies, double cell);
 
+/// The cells of a Morton order over the box [lo, hi]: cubes of `cell` [m], larger when the box
+/// is wider than 2²¹ of them (escaped spheres).
+struct MortonCells {
+  Vec3 lo;
+  double inv_cell = 0.0;
+  /// The Z-order index of the cell holding x (clamped to the box).
+  std::uint64_t code(const Vec3& x) const;
+};
+MortonCells morton_cells(const Vec3& lo, const Vec3& hi, double cell);
+
 /// Moves every per-sphere and per-body array into the new order, with the sphere → body and
 /// body → first-sphere maps renumbered. Ids travel with their sphere or body.
 void apply_order(const SphereOrder& order, Particles& particles, Bodies& bodies);

@@ -15,6 +15,7 @@ set(cli_modules
   test_cli_transfer_chute    55
   test_cli_curved_chute      50
   test_sweep                 30
+  test_mpi                   15  # mpirun -np 2 and -np 4: registered where CMake finds MPI
   test_cli_calibration       30
   test_report                25
   test_cli_bundled_cases     20
@@ -38,11 +39,14 @@ foreach(file ${present})
 endforeach()
 while(cli_modules)
   list(POP_FRONT cli_modules module cost)
+  if(module STREQUAL "test_mpi" AND NOT MPI_CXX_FOUND)
+    continue()
+  endif()
   string(REPLACE "test_" "" name ${module})
   add_test(NAME ${name}
            COMMAND ${DEBIAN_PYTHON} -m unittest -v ${module}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(${name} PROPERTIES
     LABELS cli TIMEOUT 900 COST ${cost}
-    ENVIRONMENT "CHUTEWEAR_BIN=$<TARGET_FILE:chutewear_cli>;CHUTEWEAR_ROOT=${PROJECT_SOURCE_DIR};OMP_WAIT_POLICY=PASSIVE")
+    ENVIRONMENT "CHUTEWEAR_BIN=$<TARGET_FILE:chutewear_cli>;CHUTEWEAR_ROOT=${PROJECT_SOURCE_DIR};OMP_WAIT_POLICY=PASSIVE;CHUTEWEAR_MPIEXEC=${MPIEXEC_EXECUTABLE}")
 endwhile()

@@ -1,0 +1,123 @@
+// SPDX-License-Identifier: MIT
+#include "dem/domain.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <utility>
+
+#include "dem/byte_buffer.hpp"
+#include "dem/spatial_order.hpp"
+
+namespace chutewear {
+
+Domain::Domain(RankComm& comm, DomainGrid grid, double halo, std::uint32_t sort_every,
+               std::size_t local_particles, std::uint64_t particles)
+    : comm_(comm),
+      grid_(std::move(grid)),
+      halo_(halo),
+      sort_every_(sort_every),
+      particles_(particles) {
+  key.resize(local_particles);
+  for (std::size_t i = 0; i < local_particles; ++i) key[i] = i;
+  owned.assign(local_particles, 1);
+  send.resize(static_cast<std::size_t>(comm.size()));
+  recv.resize(static_cast<std::size_t>(comm.size()));
+}
+
+void Domain::exchange_ghosts(Particles& p) {
+  std::vector<std::vector<char>> to(send.size());
+  for (std::size_t d = 0; d < send.size(); ++d)
+    for (const std::uint32_t i : send[d])
+      for (const Vec3& value : {p.x[i], p.v[i], p.omega[i], p.force[i], p.torque[i]})
+        put(to[d], value);
+  const std::vector<std::vector<char>> from = comm_.exchange(to);
+  for (std::size_t s = 0; s < recv.size(); ++s) {
+    ByteReader in(from[s]);
+    for (const std::uint32_t i : recv[s])
+      for (Vec3* value : {&p.x[i], &p.v[i], &p.omega[i], &p.force[i], &p.torque[i]})
+        *value = in.get<Vec3>();
+  }
+}
+
+SphereState sphere_state(const Particles& p, std::size_t i, std::uint64_t key) {
+  return {key,         p.id[i],     p.x[i],    p.v[i],        p.omega[i],       p.force[i],
+          p.torque[i], p.radius[i], p.mass[i], p.inv_mass[i], p.inv_inertia[i], p.material[i]};
+}
+
+void append_sphere(Particles& p, const SphereState& s) {
+  p.id.push_back(s.id);
+  p.x.push_back(s.x);
+  p.v.push_back(s.v);
+  p.omega.push_back(s.omega);
+  p.force.push_back(s.force);
+  p.torque.push_back(s.torque);
+  p.radius.push_back(s.radius);
+  p.mass.push_back(s.mass);
+  p.inv_mass.push_back(s.inv_mass);
+  p.inv_inertia.push_back(s.inv_inertia);
+  p.material.push_back(s.material);
+  p.body.push_back(kFreeBody);
+}
+
+void Domain::gather_particles(const Particles& local, Particles& global) {
+  std::vector<char> mine;
+  for (std::size_t i = 0; i < local.size(); ++i)
+    if (owned[i]) put(mine, sphere_state(local, i, key[i]));
+  const std::vector<char> all = comm_.gather(mine);
+  if (comm_.rank() != 0) return;
+  std::vector<SphereState> spheres;
+  spheres.reserve(all.size() / sizeof(SphereState));
+  for (ByteReader in(all); !in.done();) spheres.push_back(in.get<SphereState>());
+  std::sort(spheres.begin(), spheres.end(),
+            [](const SphereState& a, const SphereState& b) { return a.key < b.key; });
+  const std::uint64_t next_id = global.next_id;
+  global = Particles{};
+  global.next_id = next_id;
+  global.reserve(spheres.size());
+  for (const SphereState& s : spheres) append_sphere(global, s);
+}
+
+std::vector<std::uint64_t> Domain::morton_keys(const Particles& p, double cell) {
+  // The box of all centres, as the serial sort takes it.
+  constexpr double big = std::numeric_limits<double>::max();
+  Vec3 lo{big, big, big}, hi = -lo;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (owned[i])
+      for (int d = 0; d < 3; ++d) {
+        lo[d] = std::min(lo[d], p.x[i][d]);
+        hi[d] = std::max(hi[d], p.x[i][d]);
+      }
+  for (int d = 0; d < 3; ++d) {
+    lo[d] = comm_.min(lo[d]);
+    hi[d] = comm_.max(hi[d]);
+  }
+  const MortonCells cells = morton_cells(lo, hi, cell);
+  // (code, old key) of every sphere, sorted: the position in that order is the new key. Every
+  // rank sorts them all (N log N per rank; a distributed sort is left for later, docs/mpi.md).
+  struct Entry {
+    std::uint64_t code, key;
+  };
+  std::vector<char> mine;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (owned[i]) put(mine, Entry{cells.code(p.x[i]), key[i]});
+  const std::vector<char> all = comm_.all_gather(mine);
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> order;
+  order.reserve(all.size() / sizeof(Entry));
+  for (ByteReader in(all); !in.done();) {
+    const Entry e = in.get<Entry>();
+    order.emplace_back(e.code, e.key);
+  }
+  std::sort(order.begin(), order.end());
+  // New key of each old key, looked up by old key.
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> by_old(order.size());
+  for (std::size_t s = 0; s < order.size(); ++s) by_old[s] = {order[s].second, s};
+  std::sort(by_old.begin(), by_old.end());
+  std::vector<std::uint64_t> fresh(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    fresh[i] = std::lower_bound(by_old.begin(), by_old.end(),
+                                std::pair<std::uint64_t, std::uint64_t>{key[i], 0})
+                   ->second;
+  return fresh;
+}
+
+}  // namespace chutewear

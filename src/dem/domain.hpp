@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: MIT
+// One rank's part of a spatially decomposed DEM run (docs/mpi.md): the spheres it owns (centre
+// in its box of the DomainGrid) and the ghosts it holds (owned elsewhere, within the halo), each
+// with its global order key, the position it has in the storage order of the serial run. The
+// local arrays are kept in key order, so every per-sphere sum runs in the serial order and the
+// run is bitwise the serial one. The Solver redistributes the spheres at every neighbour-list
+// rebuild (solver_domain.cpp); between rebuilds the owners send their ghosts' state each step.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "dem/domain_grid.hpp"
+#include "dem/particles.hpp"
+#include "dem/rank_comm.hpp"
+
+namespace chutewear {
+
+/// Every per-sphere value of Particles for a free sphere, with its key: a sphere as it travels
+/// between the ranks.
+struct SphereState {
+  std::uint64_t key;
+  ParticleId id;
+  Vec3 x, v, omega, force, torque;
+  double radius, mass, inv_mass, inv_inertia;
+  MaterialId material;
+};
+
+/// Sphere i of `p` with its key.
+SphereState sphere_state(const Particles& p, std::size_t i, std::uint64_t key);
+/// Appends a free sphere.
+void append_sphere(Particles& p, const SphereState& s);
+
+class Domain {
+ public:
+  /// `halo` [m]: at least the largest diameter plus the largest skin, so that an owned sphere's
+  /// every neighbour-list partner is local. `sort_every` is the serial run's
+  /// SolverSettings::sort_every (the decomposed solver sorts by the global Morton order at the
+  /// same rebuilds), `particles` the global sphere count (fixed). Rank 0 starts owning every
+  /// sphere, keys 0, 1, … in storage order; the first rebuild hands them out.
+  Domain(RankComm& comm, DomainGrid grid, double halo, std::uint32_t sort_every,
+         std::size_t local_particles, std::uint64_t particles);
+
+  RankComm& comm() { return comm_; }
+  const DomainGrid& grid() const { return grid_; }
+  double halo() const { return halo_; }
+  std::uint32_t sort_every() const { return sort_every_; }
+  std::uint64_t global_particles() const { return particles_; }
+
+  /// Per local sphere: its global order key (ascending) and whether this rank owns it.
+  std::vector<std::uint64_t> key;
+  std::vector<std::uint8_t> owned;
+  /// Per rank: the owned spheres whose state goes to it each step, and the ghosts that come
+  /// from it (local indices, in key order on both sides).
+  std::vector<std::vector<std::uint32_t>> send, recv;
+
+  /// Sends every ghost its owner's state of the end of the step (x, v, ω, force, torque), so
+  /// that the next step's kick and drift give the ghost exactly the owner's values.
+  void exchange_ghosts(Particles& p);
+  /// The owned spheres of all ranks, in key order (the serial storage order), into `global` on
+  /// rank 0; collective.
+  void gather_particles(const Particles& local, Particles& global);
+  /// New keys in the global Morton order of the owned spheres' centres on cells of `cell` [m],
+  /// ties in the old key order: the order the serial run's sort gives (spatial_order.hpp).
+  /// Returns the new key of every local sphere (owned or ghost); collective.
+  std::vector<std::uint64_t> morton_keys(const Particles& p, double cell);
+
+ private:
+  RankComm& comm_;
+  DomainGrid grid_;
+  double halo_;
+  std::uint32_t sort_every_;
+  std::uint64_t particles_;
+};
+
+}  // namespace chutewear

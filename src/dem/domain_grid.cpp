@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: MIT
+#include "dem/domain_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace chutewear {
+
+int DomainGrid::box(int axis, double coordinate) const {
+  const double w = width(axis);
+  if (n[axis] == 1 || !(w > 0.0)) return 0;
+  const double cell = std::floor((coordinate - lo[axis]) / w);
+  return static_cast<int>(std::clamp(cell, 0.0, static_cast<double>(n[axis] - 1)));
+}
+
+int DomainGrid::owner(const Vec3& x) const {
+  return rank_of(box(0, x[0]), box(1, x[1]), box(2, x[2]));
+}
+
+std::vector<int> DomainGrid::ghost_ranks(const Vec3& x, double halo) const {
+  std::array<int, 3> first{}, last{};
+  for (int d = 0; d < 3; ++d) {
+    first[d] = box(d, x[d] - halo);
+    last[d] = box(d, x[d] + halo);
+  }
+  const int self = owner(x);
+  std::vector<int> out;
+  for (int a = first[0]; a <= last[0]; ++a)
+    for (int b = first[1]; b <= last[1]; ++b)
+      for (int c = first[2]; c <= last[2]; ++c)
+        if (const int r = rank_of(a, b, c); r != self) out.push_back(r);
+  return out;  // ascending: the loops run in rank order
+}
+
+DomainGrid make_domain_grid(const Vec3& lo, const Vec3& hi, std::array<int, 3> dims) {
+  std::sort(dims.begin(), dims.end(), std::greater<>());
+  std::array<int, 3> axes{0, 1, 2};  // longest extent first; ties in axis order
+  std::stable_sort(axes.begin(), axes.end(),
+                   [&](int a, int b) { return hi[a] - lo[a] > hi[b] - lo[b]; });
+  DomainGrid g;
+  g.lo = lo;
+  g.hi = hi;
+  for (int k = 0; k < 3; ++k) g.n[axes[k]] = dims[k];
+  return g;
+}
+
+}  // namespace chutewear

@@ -1,0 +1,220 @@
+// SPDX-License-Identifier: MIT
+#include "run/decomposed_run.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "dem/domain.hpp"
+#include "dem/solver.hpp"
+#include "io/json_units.hpp"
+#include "io/output_folder.hpp"
+#include "io/run_outputs.hpp"
+#include "run/particle_sources.hpp"
+
+namespace chutewear {
+namespace {
+
+// The box of the spheres' centres at the start: the extent the grid cuts.
+void centre_box(const Particles& p, Vec3& lo, Vec3& hi) {
+  constexpr double big = std::numeric_limits<double>::max();
+  lo = {big, big, big};
+  hi = -lo;
+  for (const Vec3& x : p.x)
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = std::min(lo[d], x[d]);
+      hi[d] = std::max(hi[d], x[d]);
+    }
+}
+
+// Every partner of an owned sphere in the neighbour list is local: the halo holds the largest
+// diameter plus the largest skin.
+double halo_of(const Case& c) {
+  double r_max = 0.0;
+  for (const double r : c.world.particles.radius) r_max = std::max(r_max, r);
+  return 2.0 * r_max + std::max(c.skin, c.max_skin);
+}
+
+DomainGrid grid_of(const Case& c, const int dims[3]) {
+  Vec3 lo, hi;
+  centre_box(c.world.particles, lo, hi);
+  return make_domain_grid(lo, hi, {dims[0], dims[1], dims[2]});
+}
+
+}  // namespace
+
+void check_decomposable(const Case& c, const RunOptions& options, int ranks, const int dims[3]) {
+  const std::string why = " with more than one MPI rank (docs/mpi.md); run it on one rank";
+  const auto refuse = [&](const std::string& key, const std::string& what) {
+    throw InputError(c.file + ": " + key + ": " + what + " not yet supported" + why);
+  };
+  if (!c.world.clump_templates.empty() || c.world.bodies.size() > 0) refuse("clumps", "clumps are");
+  if (!c.factories.empty()) refuse("factories", "factories are");
+  if (!c.outflows.empty()) refuse("outflows", "outflows are");
+  if (c.chute) refuse("chute", "the coupled chute is");
+  if (!c.outputs.trace_ids.empty()) refuse("outputs.trace", "traced particles are");
+  if (options.resume)
+    throw InputError(c.file +
+                     ": --resume: runs over more than one MPI rank write no checkpoint "
+                     "yet, so there is nothing to resume (docs/mpi.md)");
+  const std::size_t n = c.world.particles.size();
+  if (n < kMinSpheresPerRank * static_cast<std::size_t>(ranks)) {
+    std::ostringstream msg;
+    msg << c.file << ": particles: " << n << " spheres over " << ranks << " MPI ranks is fewer "
+        << "than " << kMinSpheresPerRank << " per rank; use at most "
+        << std::max<std::size_t>(1, n / kMinSpheresPerRank) << " rank(s)";
+    throw InputError(msg.str());
+  }
+  const DomainGrid grid = grid_of(c, dims);
+  const double halo = halo_of(c);
+  static const char* const axis_name[3] = {"x", "y", "z"};
+  for (int d = 0; d < 3; ++d)
+    if (grid.n[d] > 1 && grid.width(d) < halo) {
+      std::ostringstream msg;
+      msg << c.file << ": particles: the spheres span " << grid.hi[d] - grid.lo[d] << " m along "
+          << axis_name[d] << ", cut into " << grid.n[d] << " boxes of " << grid.width(d)
+          << " m for " << ranks << " MPI ranks: narrower than the halo of " << halo
+          << " m (largest diameter + skin); use fewer ranks";
+      throw InputError(msg.str());
+    }
+}
+
+nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& diag,
+                              RankComm& comm) {
+  omp_set_num_threads(options.threads);
+  int dims[3];
+  comm.grid_shape(dims);
+  check_decomposable(c, options, comm.size(), dims);
+  const TimeStepChoice ts = choose_time_step(c, diag);
+  const double dt = ts.dt;
+  c.world.wear.options.window_steps = std::max<std::uint64_t>(
+      1, static_cast<std::uint64_t>(std::llround(c.wear.averaging_window / dt)));
+  const std::uint64_t total_steps =
+      std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(c.end_time / dt)));
+  const bool root = comm.rank() == 0;
+  // Rank 0 alone holds the folder; when it cannot, every rank stops.
+  std::optional<OutputFolderLock> lock;
+  std::string lock_error;
+  if (root) try {
+      lock.emplace(options.out_dir);
+    } catch (const std::exception& e) {
+      lock_error = e.what();
+    }
+  if (comm.any(!lock_error.empty()))
+    throw InputError(root ? lock_error : std::string("the output folder was refused on rank 0"));
+
+  // Every rank read the whole case: the grid comes from it alike. Rank 0 starts owning every
+  // sphere and hands them out at the solver's first rebuild.
+  const std::uint64_t particles = c.world.particles.size();
+  Domain domain(comm, grid_of(c, dims), halo_of(c), SolverSettings{}.sort_every,
+                root ? particles : 0, particles);
+  World gathered;  // on rank 0: every sphere in the serial order, for the outputs
+  std::optional<RunOutputs> out;
+  if (root) {
+    gathered = c.world;
+    out.emplace(options.out_dir, c);
+  } else {
+    c.world.particles = Particles{};
+  }
+  // The decomposition sorts by the global order at the serial run's rebuilds, not the solver.
+  SolverSettings settings{dt, c.skin, c.max_skin};
+  settings.sort_every = 0;
+  Solver solver(c.world, settings, &domain);
+  const auto gather = [&]() -> const World& {
+    domain.gather_particles(c.world.particles, gathered.particles);
+    return gathered;
+  };
+  ParticleSources sources(c);  // none: their totals stay zero
+  const auto due = [dt](double time, double interval, std::uint64_t written) {
+    return time >= static_cast<double>(written) * interval - 0.5 * dt;
+  };
+  std::uint64_t frames_written = 1, rows_written = 1;
+  {
+    const World& w = gather();
+    if (root) {
+      out->write_frame(solver, w);
+      out->write_timeseries_row(solver, w, sources.state());
+    }
+  }
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  auto last_report = start;
+  bool interrupted = false;
+  while (solver.step_count() < total_steps) {
+    if (comm.any(options.stop && options.stop->load())) {
+      interrupted = true;
+      break;
+    }
+    solver.step();
+    domain.exchange_ghosts(c.world.particles);
+    if (due(solver.time(), c.outputs.timeseries_interval, rows_written)) {
+      const World& w = gather();
+      if (root) out->write_timeseries_row(solver, w, sources.state());
+      ++rows_written;
+    }
+    if (due(solver.time(), c.outputs.frame_interval, frames_written)) {
+      const World& w = gather();
+      if (root) out->write_frame(solver, w);
+      ++frames_written;
+    }
+    const auto now = Clock::now();
+    if (root && options.on_progress && now - last_report > std::chrono::milliseconds(500)) {
+      options.on_progress({solver.step_count(), total_steps, solver.time(), c.end_time,
+                           std::chrono::duration<double>(now - start).count()});
+      last_report = now;
+    }
+  }
+  if (!interrupted) {
+    // A last frame and row when end_time is not a multiple of their intervals.
+    const double last_frame = static_cast<double>(frames_written - 1) * c.outputs.frame_interval;
+    const double last_row = static_cast<double>(rows_written - 1) * c.outputs.timeseries_interval;
+    const bool frame = solver.time() > last_frame + 0.5 * dt;
+    const bool row = solver.time() > last_row + 0.5 * dt;
+    if (frame || row) {
+      const World& w = gather();
+      if (root && frame) out->write_frame(solver, w);
+      if (root && row) out->write_timeseries_row(solver, w, sources.state());
+    }
+  }
+  const World& w = gather();
+  const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+  if (!root) return {};
+  out->flush();
+  if (options.on_progress)
+    options.on_progress({solver.step_count(), total_steps, solver.time(), c.end_time, wall});
+  const double particle_steps =
+      static_cast<double>(particles) * static_cast<double>(solver.step_count());
+  nlohmann::json summary = {
+      {"status", interrupted ? "interrupted" : "completed"},
+      {"stopped", interrupted ? "interrupted" : "end_time"},
+      {"case_file", c.file},
+      {"inputs", c.echo},
+      {"time_step", with_unit(dt, "s")},
+      {"rayleigh_time", with_unit(ts.report.rayleigh, "s")},
+      {"rayleigh_fraction", dt / ts.report.rayleigh},
+      {"steps", solver.step_count()},
+      {"resumed_from_step", 0},
+      {"simulated_time", with_unit(solver.time(), "s")},
+      {"threads", options.threads},
+      {"mpi_ranks", comm.size()},
+      {"mpi_grid", {domain.grid().n[0], domain.grid().n[1], domain.grid().n[2]}},
+      {"checkpoint", "none: runs over more than one MPI rank write no checkpoint yet"},
+      {"wall_time", with_unit(wall, "s")},
+      {"particle_steps_per_second", wall > 0.0 ? particle_steps / wall : 0.0},
+      {"neighbor_rebuilds", solver.neighbor_rebuilds()},
+      {"meshes", mesh_summary(solver, w)},
+      {"particles", w.particles.size()},
+      {"mass_balance", sources.summary(solver.time(), diag)},
+  };
+  summary["warnings"] = diag.warnings();
+  out->write_summary(summary);
+  return summary;
+}
+
+}  // namespace chutewear
