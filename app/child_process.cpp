@@ -8,12 +8,30 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <string_view>
 
 #include "core/error.hpp"
 
 extern char** environ;
 
 namespace chutewear::app {
+namespace {
+
+// This process's environment without the MPI launcher's variables: a child (a sweep's case, the
+// report) is a process of its own, never a rank of our mpirun's job (docs/mpi.md: `chutewear
+// run` under mpirun with several ranks decomposes the case).
+std::vector<char*> environment_without_launcher() {
+  std::vector<char*> env;
+  for (char** e = environ; *e != nullptr; ++e) {
+    const std::string_view var(*e);
+    if (!var.starts_with("OMPI_") && !var.starts_with("PMI_") && !var.starts_with("PMIX_"))
+      env.push_back(*e);
+  }
+  env.push_back(nullptr);
+  return env;
+}
+
+}  // namespace
 
 pid_t start_child(std::vector<std::string> args, const std::string& log_path) {
   std::vector<char*> argv;
@@ -27,7 +45,8 @@ pid_t start_child(std::vector<std::string> args, const std::string& log_path) {
     posix_spawn_file_actions_adddup2(&actions, 1, 2);
   }
   pid_t pid = 0;
-  const int failed = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  std::vector<char*> env = environment_without_launcher();
+  const int failed = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), env.data());
   posix_spawn_file_actions_destroy(&actions);
   if (failed != 0)
     throw RunError(std::string(argv[0]) + ": cannot start it (" + std::strerror(failed) + ")");

@@ -10,7 +10,8 @@
 
 namespace chutewear::app {
 
-/// Starts args[0] (an absolute path) with `args` and this process's environment. With a
+/// Starts args[0] (an absolute path) with `args` and this process's environment less the MPI
+/// launcher's variables (OMPI_*, PMI_*, PMIX_*: a child is never a rank of our job). With a
 /// `log_path`, its stdout and stderr go to that file (truncated); else it shares ours. Throws
 /// RunError naming the program when it cannot be started.
 pid_t start_child(std::vector<std::string> args, const std::string& log_path = "");

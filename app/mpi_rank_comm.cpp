@@ -60,10 +60,9 @@ double MpiRankComm::min(double local) {
   return out;
 }
 
-std::uint64_t MpiRankComm::sum(std::uint64_t local) {
-  std::uint64_t out = 0;
-  MPI_Allreduce(&local, &out, 1, MPI_UINT64_T, MPI_SUM, state_->cart);
-  return out;
+void MpiRankComm::sum(std::span<std::uint64_t> values) {
+  MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_UINT64_T, MPI_SUM,
+                state_->cart);
 }
 
 namespace {
@@ -155,9 +154,7 @@ double MpiRankComm::max(double local) {
 double MpiRankComm::min(double local) {
   return local;
 }
-std::uint64_t MpiRankComm::sum(std::uint64_t local) {
-  return local;
-}
+void MpiRankComm::sum(std::span<std::uint64_t>) {}
 std::vector<std::vector<char>> MpiRankComm::exchange(const std::vector<std::vector<char>>& to) {
   return to;
 }

@@ -26,7 +26,7 @@ class MpiRankComm final : public RankComm {
   bool any(bool local) override;
   double max(double local) override;
   double min(double local) override;
-  std::uint64_t sum(std::uint64_t local) override;
+  void sum(std::span<std::uint64_t> values) override;
   std::vector<std::vector<char>> exchange(const std::vector<std::vector<char>>& to) override;
   std::vector<char> all_gather(const std::vector<char>& local) override;
   std::vector<char> gather(const std::vector<char>& local) override;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace chutewear {
@@ -19,7 +20,8 @@ class RankComm {
   virtual bool any(bool local) = 0;
   virtual double max(double local) = 0;
   virtual double min(double local) = 0;
-  virtual std::uint64_t sum(std::uint64_t local) = 0;
+  /// Each value summed over the ranks, in place (one reduction for all of them).
+  virtual void sum(std::span<std::uint64_t> values) = 0;
   /// Sends to[d] to rank d and returns what each rank sent to this one (from[s] from rank s).
   virtual std::vector<std::vector<char>> exchange(const std::vector<std::vector<char>>& to) = 0;
   /// Every rank's bytes, in rank order, on every rank.

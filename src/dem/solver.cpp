@@ -396,14 +396,19 @@ void Solver::step() {
   const double t_new = state_.time + dt;
   for (MeshWall& m : world_.meshes) m.deform_to(t_new);
   // A rebuild may renumber the spheres (sort_particles), which leaves the largest displacement
-  // as it is. A decomposed run rebuilds when some rank must, as the serial run over all spheres
-  // does.
-  bool outdated = neighbor_list_outdated(list_moved2, list_);
-  if (domain_) outdated = domain_->comm().any(outdated);
-  if (outdated) rebuild_neighbors();
-  bool mesh_outdated = mesh_candidates_outdated(t_new, mesh_moved2);
-  if (domain_) mesh_outdated = domain_->comm().any(mesh_outdated);
-  if (mesh_outdated) rebuild_mesh_candidates(t_new);
+  // as it is.
+  if (domain_) {
+    // A decomposed run rebuilds when some rank must, as the serial run over all spheres does:
+    // both decisions in one reduction (neither depends on the other's rebuild).
+    std::uint64_t due[2] = {neighbor_list_outdated(list_moved2, list_),
+                            mesh_candidates_outdated(t_new, mesh_moved2)};
+    domain_->comm().sum(due);
+    if (due[0] > 0) rebuild_neighbors();
+    if (due[1] > 0) rebuild_mesh_candidates(t_new);
+  } else {
+    if (neighbor_list_outdated(list_moved2, list_)) rebuild_neighbors();
+    if (mesh_candidates_outdated(t_new, mesh_moved2)) rebuild_mesh_candidates(t_new);
+  }
   compute_forces(t_new, dt, half_dt);  // with the spheres' closing half kick
   if (clumps) {
     kick_bodies(half_dt);

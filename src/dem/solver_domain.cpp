@@ -232,8 +232,9 @@ void Solver::count_owned_contacts() {
            k < state_.mesh_candidates.row_start[i + 1]; ++k)
         meshes += state_.mesh_touching[k];
   }
-  RankComm& comm = domain_->comm();
-  state_.counts = {comm.sum(pairs), comm.sum(walls), comm.sum(meshes)};
+  std::uint64_t counts[3] = {pairs, walls, meshes};
+  domain_->comm().sum(counts);
+  state_.counts = {counts[0], counts[1], counts[2]};
 }
 
 namespace {

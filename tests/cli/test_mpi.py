@@ -15,9 +15,10 @@ from test_cli import BIN, HERE, pvd_files, run
 MPIEXEC = os.environ.get("CHUTEWEAR_MPIEXEC", "mpirun")
 POUR = os.path.join(HERE, "cases", "mpi_pour.yaml")
 # Open MPI refuses root without these (CI runs as root) and more ranks than cores without
-# oversubscription (CI has 2 cores).
+# oversubscription (CI has 2 cores); a rank waiting for a message yields its core rather than
+# polling, since ctest runs other tests beside this one.
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-           OMPI_MCA_rmaps_base_oversubscribe="1")
+           OMPI_MCA_rmaps_base_oversubscribe="1", OMPI_MCA_mpi_yield_when_idle="1")
 
 
 def mpirun(ranks, *args, timeout=600):
