@@ -10,7 +10,7 @@ import subprocess
 import tempfile
 import unittest
 
-from test_cli import BIN, HERE, pvd_files, run
+from cli_support import BIN, HERE, pvd_files, run
 
 MPIEXEC = os.environ.get("CHUTEWEAR_MPIEXEC", "mpirun")
 POUR = os.path.join(HERE, "cases", "mpi_pour.yaml")
