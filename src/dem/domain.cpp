@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "dem/byte_buffer.hpp"
+#include "dem/domain_balance.hpp"
 #include "dem/spatial_order.hpp"
 
 namespace chutewear {
@@ -118,6 +119,47 @@ std::vector<std::uint64_t> Domain::morton_keys(const Particles& p, double cell) 
                                 std::pair<std::uint64_t, std::uint64_t>{key[i], 0})
                    ->second;
   return fresh;
+}
+
+void Domain::rebalance(const Particles& p, std::span<const std::uint32_t> work) {
+  constexpr double big = std::numeric_limits<double>::max();
+  const std::size_t n = p.size();
+  for (int d = 0; d < 3; ++d) {
+    if (grid_.n[d] < 2) continue;
+    double lo = big, hi = -big;
+    for (std::size_t i = 0; i < n; ++i)
+      if (work[i] > 0) {
+        lo = std::min(lo, p.x[i][d]);
+        hi = std::max(hi, p.x[i][d]);
+      }
+    lo = comm_.min(lo);
+    hi = comm_.max(hi);
+    if (!(hi > lo)) continue;  // no sphere, or all in one plane: the cuts stay
+    // Integer work summed over the ranks: exact in any order, so every rank gets the same cuts.
+    std::vector<std::uint64_t> histogram(kBalanceBins, 0);
+    const double per_metre = static_cast<double>(kBalanceBins) / (hi - lo);
+    for (std::size_t i = 0; i < n; ++i)
+      if (work[i] > 0) {
+        const auto b = static_cast<std::size_t>((p.x[i][d] - lo) * per_metre);
+        histogram[std::min(b, kBalanceBins - 1)] += work[i];
+      }
+    comm_.sum(histogram);
+    grid_.cuts[static_cast<std::size_t>(d)] = balanced_cuts(histogram, lo, hi, grid_.n[d], halo_);
+  }
+}
+
+void Domain::account_load(std::uint64_t step) {
+  owned_sphere_steps_ += owned_now_ * (step - accounted_step_);
+  accounted_step_ = step;
+  owned_now_ = static_cast<std::uint64_t>(std::count(owned.begin(), owned.end(), 1));
+}
+
+std::vector<std::uint64_t> Domain::owned_sphere_steps(std::uint64_t step) {
+  std::vector<std::uint64_t> per_rank(static_cast<std::size_t>(comm_.size()), 0);
+  per_rank[static_cast<std::size_t>(comm_.rank())] =
+      owned_sphere_steps_ + owned_now_ * (step - accounted_step_);
+  comm_.sum(per_rank);
+  return per_rank;
 }
 
 }  // namespace chutewear

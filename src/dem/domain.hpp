@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "dem/domain_grid.hpp"
@@ -64,6 +65,15 @@ class Domain {
   /// ties in the old key order: the order the serial run's sort gives (spatial_order.hpp).
   /// Returns the new key of every local sphere (owned or ghost); collective.
   std::vector<std::uint64_t> morton_keys(const Particles& p, double cell);
+  /// Moves the grid's cuts to the quantiles of the owned spheres' work along each cut axis
+  /// (domain_balance.hpp); `work[i]` is local sphere i's (0 for a ghost). Collective; the
+  /// redistribution that follows hands the spheres out by the new cuts.
+  void rebalance(const Particles& p, std::span<const std::uint32_t> work);
+  /// Books the spheres owned since the last call as owned for the steps up to `step`, then
+  /// counts the owned spheres anew (call after each redistribution).
+  void account_load(std::uint64_t step);
+  /// Per rank, the owned sphere-steps up to `step` (the work each rank did); collective.
+  std::vector<std::uint64_t> owned_sphere_steps(std::uint64_t step);
 
  private:
   RankComm& comm_;
@@ -71,6 +81,7 @@ class Domain {
   double halo_;
   std::uint32_t sort_every_;
   std::uint64_t particles_;
+  std::uint64_t owned_now_ = 0, owned_sphere_steps_ = 0, accounted_step_ = 0;
 };
 
 }  // namespace chutewear

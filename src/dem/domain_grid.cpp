@@ -2,16 +2,14 @@
 #include "dem/domain_grid.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <numeric>
 
 namespace chutewear {
 
 int DomainGrid::box(int axis, double coordinate) const {
-  const double w = width(axis);
-  if (n[axis] == 1 || !(w > 0.0)) return 0;
-  const double cell = std::floor((coordinate - lo[axis]) / w);
-  return static_cast<int>(std::clamp(cell, 0.0, static_cast<double>(n[axis] - 1)));
+  const std::vector<double>& c = cuts[static_cast<std::size_t>(axis)];
+  // A centre on a cut belongs to the box above it.
+  return static_cast<int>(std::upper_bound(c.begin(), c.end(), coordinate) - c.begin());
 }
 
 int DomainGrid::owner(const Vec3& x) const {
@@ -39,9 +37,13 @@ DomainGrid make_domain_grid(const Vec3& lo, const Vec3& hi, std::array<int, 3> d
   std::stable_sort(axes.begin(), axes.end(),
                    [&](int a, int b) { return hi[a] - lo[a] > hi[b] - lo[b]; });
   DomainGrid g;
-  g.lo = lo;
-  g.hi = hi;
-  for (int k = 0; k < 3; ++k) g.n[axes[k]] = dims[k];
+  for (int k = 0; k < 3; ++k) {
+    const int axis = axes[k];
+    g.n[axis] = dims[k];
+    const double width = (hi[axis] - lo[axis]) / dims[k];
+    for (int b = 1; b < dims[k]; ++b)
+      g.cuts[static_cast<std::size_t>(axis)].push_back(lo[axis] + b * width);
+  }
   return g;
 }
 

@@ -70,6 +70,12 @@ void Solver::redistribute() {
     for (const double r : p.radius) r_max = std::max(r_max, r);
     key = dom.morton_keys(p, 2.0 * comm.max(r_max) + state_.skin);
   }
+  // The work of a sphere: itself and its half-list pairs (the contact pass's cost).
+  std::vector<std::uint32_t> work(n, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    if (dom.owned[i])
+      work[i] = 1 + (list_.row_start.empty() ? 0 : list_.row_start[i + 1] - list_.row_start[i]);
+  dom.rebalance(p, work);
   const bool mesh_rows = !state_.mesh_candidates.row_start.empty();
   std::vector<std::vector<char>> to(static_cast<std::size_t>(comm.size()));
   std::vector<char> record;
@@ -216,6 +222,7 @@ void Solver::redistribute() {
     for (const int g : dom.grid().ghost_ranks(q.x[s], dom.halo()))
       dom.send[static_cast<std::size_t>(g)].push_back(s);
   }
+  dom.account_load(state_.steps);
 }
 
 void Solver::count_owned_contacts() {

@@ -47,6 +47,19 @@ DomainGrid grid_of(const Case& c, const int dims[3]) {
   return make_domain_grid(lo, hi, {dims[0], dims[1], dims[2]});
 }
 
+// How evenly the ranks shared the work: each rank's owned sphere-steps, and the largest over
+// the mean (1 is perfect balance; the run goes at the pace of the most loaded rank).
+nlohmann::json load_summary(const std::vector<std::uint64_t>& owned_sphere_steps) {
+  double total = 0.0, largest = 0.0;
+  for (const std::uint64_t s : owned_sphere_steps) {
+    total += static_cast<double>(s);
+    largest = std::max(largest, static_cast<double>(s));
+  }
+  const double mean = total / static_cast<double>(owned_sphere_steps.size());
+  return {{"owned_sphere_steps", owned_sphere_steps},
+          {"imbalance", mean > 0.0 ? nlohmann::json(largest / mean) : nlohmann::json(nullptr)}};
+}
+
 }  // namespace
 
 void check_decomposable(const Case& c, const RunOptions& options, int ranks, const int dims[3]) {
@@ -71,15 +84,17 @@ void check_decomposable(const Case& c, const RunOptions& options, int ranks, con
         << std::max<std::size_t>(1, n / kMinSpheresPerRank) << " rank(s)";
     throw InputError(msg.str());
   }
+  Vec3 lo, hi;
+  centre_box(c.world.particles, lo, hi);
   const DomainGrid grid = grid_of(c, dims);
   const double halo = halo_of(c);
   static const char* const axis_name[3] = {"x", "y", "z"};
   for (int d = 0; d < 3; ++d)
-    if (grid.n[d] > 1 && grid.width(d) < halo) {
+    if (const double width = (hi[d] - lo[d]) / grid.n[d]; grid.n[d] > 1 && width < halo) {
       std::ostringstream msg;
-      msg << c.file << ": particles: the spheres span " << grid.hi[d] - grid.lo[d] << " m along "
-          << axis_name[d] << ", cut into " << grid.n[d] << " boxes of " << grid.width(d)
-          << " m for " << ranks << " MPI ranks: narrower than the halo of " << halo
+      msg << c.file << ": particles: the spheres span " << hi[d] - lo[d] << " m along "
+          << axis_name[d] << ", cut into " << grid.n[d] << " boxes of " << width << " m for "
+          << ranks << " MPI ranks: narrower than the halo of " << halo
           << " m (largest diameter + skin); use fewer ranks";
       throw InputError(msg.str());
     }
@@ -183,6 +198,8 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
     }
   }
   const World& w = gather();
+  const std::vector<std::uint64_t> owned_sphere_steps =
+      domain.owned_sphere_steps(solver.step_count());
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
   if (!root) return {};
   out->flush();
@@ -204,6 +221,7 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
       {"threads", options.threads},
       {"mpi_ranks", comm.size()},
       {"mpi_grid", {domain.grid().n[0], domain.grid().n[1], domain.grid().n[2]}},
+      {"mpi_load", load_summary(owned_sphere_steps)},
       {"checkpoint", "none: runs over more than one MPI rank write no checkpoint yet"},
       {"wall_time", with_unit(wall, "s")},
       {"particle_steps_per_second", wall > 0.0 ? particle_steps / wall : 0.0},

@@ -84,6 +84,18 @@ class DecomposedRunIsTheSerialRun(unittest.TestCase):
     def test_four_ranks_oversubscribed_are_bitwise_the_serial_run(self):
         self.check_same_as_serial(4)
 
+    def test_four_ranks_share_the_work(self):
+        # The beads fall and settle into the lower half of the 2 × 1 × 2 grid: boxes cut at the
+        # start's equal widths would leave the upper two ranks a fifth of the work (imbalance
+        # 1.57, measured); the cuts follow the work's quantiles at every rebuild (docs/mpi.md).
+        out, r = self.ranks[4]
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        load = json.loads(read(os.path.join(out, "summary.json")))["mpi_load"]
+        self.assertEqual(len(load["owned_sphere_steps"]), 4)
+        serial = json.loads(read(os.path.join(self.serial, "summary.json")))
+        self.assertEqual(sum(load["owned_sphere_steps"]), serial["particles"] * serial["steps"])
+        self.assertLess(load["imbalance"], 1.15)
+
     def test_the_flow_crosses_the_boxes(self):
         # Not a trivial split: contacts and wear happen, and the case has more spheres than
         # the sort threshold (so keys are re-assigned).

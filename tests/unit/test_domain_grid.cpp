@@ -19,7 +19,9 @@ TEST(DomainGrid, LongestAxisGetsTheMostBoxes) {
   EXPECT_EQ(g.n[1], 1);
   EXPECT_EQ(g.n[2], 2);
   EXPECT_EQ(g.ranks(), 8);
-  EXPECT_DOUBLE_EQ(g.width(0), 1.0);
+  EXPECT_EQ(g.cuts[0], (std::vector<double>{1.0, 2.0, 3.0}));
+  EXPECT_TRUE(g.cuts[1].empty());
+  EXPECT_EQ(g.cuts[2], std::vector<double>{1.0});
 }
 
 TEST(DomainGrid, OwnerIsTheBoxOfTheCentreRowMajor) {
@@ -43,6 +45,16 @@ TEST(DomainGrid, GhostRanksAreTheBoxesWithinTheHalo) {
   for (const int r : g.ghost_ranks({1.5, 0.5, 0.5}, 1.2)) EXPECT_NE(r, g.owner({1.5, 0.5, 0.5}));
   // x within [0.3, 2.7] (boxes 0–2), z within [−0.7, 1.7] (boxes 0–1): 6 boxes but the owner.
   EXPECT_EQ(g.ghost_ranks({1.5, 0.5, 0.5}, 1.2).size(), 5u);
+}
+
+TEST(DomainGrid, MovedCutsMoveTheOwners) {
+  DomainGrid g = grid_4_1_2();
+  g.cuts[0] = {0.2, 0.4, 3.9};
+  EXPECT_EQ(g.owner({0.3, 0.5, 0.5}), 2);  // (1, 0, 0)
+  EXPECT_EQ(g.owner({0.4, 0.5, 0.5}), 4);  // on a cut: the box above, (2, 0, 0)
+  EXPECT_EQ(g.owner({3.0, 0.5, 1.5}), 2 * 2 + 1);
+  const std::vector<int> expected{0, 4};  // (0,0,0) and (2,0,0) within 0.15 of x = 0.3
+  EXPECT_EQ(g.ghost_ranks({0.3, 0.5, 0.5}, 0.15), expected);
 }
 
 }  // namespace
