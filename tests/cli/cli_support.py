@@ -68,6 +68,17 @@ def pvd_files(path):
             for d in root.iter("DataSet")]
 
 
+def interrupt(test, p, out):
+    """Ctrl-C to the running `p`: exit 130 and an "interrupted" summary in `out`. Returns its
+    stderr."""
+    p.send_signal(signal.SIGINT)
+    _, err = p.communicate(timeout=30)
+    test.assertEqual(p.returncode, 130, err)
+    with open(os.path.join(out, "summary.json")) as f:
+        test.assertEqual(json.load(f)["status"], "interrupted")
+    return err
+
+
 def check_resume(test, case, stop_after, compare, edit=lambda text: text, extra_files=()):
     """Runs `case` (edited by `edit`, with `extra_files` beside it) once uninterrupted and once
     stopped by SIGINT as soon as the file `stop_after` exists, then resumed with --resume; the
@@ -90,11 +101,7 @@ def check_resume(test, case, stop_after, compare, edit=lambda text: text, extra_
             test.assertIsNone(p.poll(), "the run ended before writing " + stop_after)
             test.assertLess(time.time(), deadline, "no " + stop_after + " after 60 s")
             time.sleep(0.01)
-        p.send_signal(signal.SIGINT)
-        _, err = p.communicate(timeout=30)
-        test.assertEqual(p.returncode, 130, err)
-        with open(os.path.join(parts, "summary.json")) as f:
-            test.assertEqual(json.load(f)["status"], "interrupted")
+        err = interrupt(test, p, parts)
         r = run("run", path, "--out", parts, "--quiet", "--resume")
         test.assertEqual(r.returncode, 0, r.stderr)
         for name in compare:

@@ -4,7 +4,6 @@ fails cleanly, `check` validates and Ctrl-C leaves valid outputs."""
 import csv
 import json
 import os
-import signal
 import subprocess
 import tempfile
 import time
@@ -12,7 +11,7 @@ import unittest
 
 from vtk.util.numpy_support import vtk_to_numpy
 
-from cli_support import BIN, TINY, pvd_files, read_vtp, run
+from cli_support import BIN, TINY, interrupt, pvd_files, read_vtp, run
 
 
 class Outputs(unittest.TestCase):
@@ -154,11 +153,7 @@ class CheckAndInterrupt(unittest.TestCase):
             while time.time() < deadline and len(os.listdir(out) if os.path.isdir(out) else []) < 6:
                 time.sleep(0.1)
             time.sleep(0.3)
-            p.send_signal(signal.SIGINT)
-            _, err = p.communicate(timeout=30)
-            self.assertEqual(p.returncode, 130, err)
-            with open(os.path.join(out, "summary.json")) as f:
-                self.assertEqual(json.load(f)["status"], "interrupted")
+            interrupt(self, p, out)
             frames = pvd_files(os.path.join(out, "particles.pvd"))
             self.assertGreater(len(frames), 1)
             for _, frame in frames:
