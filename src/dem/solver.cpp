@@ -8,7 +8,6 @@
 #include <cmath>
 #include <cstddef>
 #include <optional>
-#include <tuple>
 #include <utility>
 
 #include "core/error.hpp"
@@ -40,9 +39,7 @@ Solver::Solver(World& world, SolverSettings settings, Domain* domain)
     state_.mesh_fields.emplace_back(world_.meshes[m].mesh().num_triangles(), world_.wear.kinds(m));
   rebuild_neighbors();
   rebuild_mesh_candidates(state_.time);
-  // The initial forces must not advance the springs: the first step's evaluation adds the
-  // tangential displacement of that step, and no time has passed yet.
-  compute_forces(state_.time, 0.0, 0.0);
+  compute_forces(state_.time);
 }
 
 Solver::Solver(World& world, SolverSettings settings, SolverState state,
@@ -352,246 +349,327 @@ bool Solver::mesh_candidates_outdated(double time, double largest_moved2) const 
   return allowed <= 0.0 || largest_moved2 > allowed * allowed;
 }
 
-std::pair<double, double> Solver::largest_displacements() const {
-  const Particles& p = world_.particles;
-  const bool meshes = !world_.meshes.empty();
-  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
-  double list2 = 0.0, mesh2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : list2, mesh2) if (n > kMinParallel)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    list2 = std::max(list2, norm2(p.x[i] - list_.x_at_build[i]));
-    if (meshes) mesh2 = std::max(mesh2, norm2(p.x[i] - state_.mesh_x_at_build[i]));
-  }
-  return {list2, mesh2};
+namespace {
+
+// ω/|ω|, zero for a sphere that does not spin: the constant-torque rolling model's direction,
+// one square root per sphere per step instead of two per contact.
+Vec3 spin_axis_of(const Vec3& omega) {
+  const double w = norm(omega);
+  return w > 0.0 ? omega * (1.0 / w) : Vec3{};
 }
 
+// The clump sums (PHYSICS.md A8): F = M g + Σ F_s, T = Σ (τ_s + (x_s − X) × F_s) over its
+// sub-spheres in template order.
+void sum_clump(Bodies& b, const Particles& p, const Vec3& gravity, std::size_t k) {
+  Vec3 f = b.mass[k] * gravity, t{};
+  for (std::uint32_t s = b.first[k]; s < b.first[k] + b.count[k]; ++s) {
+    f += p.force[s];
+    t += p.torque[s] + cross(p.x[s] - b.x[k], p.force[s]);
+  }
+  b.force[k] = f;
+  b.torque[k] = t;
+}
+
+// Half kick of a clump: translation and NO_SQUISH angular momentum, with the new ω.
+void kick_clump(Bodies& b, std::size_t k, double half_dt) {
+  b.v[k] += (half_dt / b.mass[k]) * b.force[k];
+  b.angular_momentum[k] = half_kick_angular(b.angular_momentum[k], b.torque[k], 2.0 * half_dt);
+  b.omega[k] = angular_velocity_world(b.q[k], b.angular_momentum[k], b.inv_inertia[k]);
+}
+
+// Drift of a clump over dt (position, NO_SQUISH orientation, ω).
+void drift_clump(Bodies& b, std::size_t k, double dt) {
+  b.x[k] += dt * b.v[k];
+  b.q[k] = drift_orientation(b.q[k], b.angular_momentum[k], b.inv_inertia[k], dt);
+  b.omega[k] = angular_velocity_world(b.q[k], b.angular_momentum[k], b.inv_inertia[k]);
+}
+
+}  // namespace
+
 void Solver::step() {
+  std::visit([this](const auto& rolling) { step_with(rolling); }, world_.rolling);
+}
+
+void Solver::begin_force_evaluation(double time, int threads) {
+  force_time_ = time;
+  poses_.clear();
+  for (const MeshWall& m : world_.meshes) poses_.push_back(m.pose(time));
+  spin_axis_.resize(world_.particles.size());
+  contact_blocks_.prepare(threads);
+  gather_blocks_.prepare(threads);
+  commit_blocks_.prepare(threads);
+}
+
+void Solver::end_force_evaluation(const ContactCounts& counts) {
+  contact_blocks_.rebalance();
+  gather_blocks_.rebalance();
+  commit_blocks_.rebalance();
+  state_.counts = counts;
+  if (domain_) count_owned_contacts();
+}
+
+// A step is one parallel region unless a list is rebuilt: each region's start and each barrier
+// is a futex wake-up per thread under passive waiting (docs/performance.md), so the kick and
+// drift, the rebuild decision and the force evaluation with its closing kick and wall commit
+// share one region, with a barrier only where a thread reads what another wrote. A step that
+// rebuilds a list ends the region after the drift, rebuilds (with its own parallel loops) and
+// evaluates the forces in a second region; so does every step of a decomposed run, whose
+// decision and commit need the other ranks.
+template <class Rolling>
+void Solver::step_with(const Rolling& rolling) {
   Particles& p = world_.particles;
+  Bodies& b = world_.bodies;
   const double dt = settings_.dt;
   const double half_dt = 0.5 * dt;
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
-  const bool clumps = world_.bodies.size() > 0, meshes = !world_.meshes.empty();
-  // Kick and drift, and (without clumps) how far the spheres now are from where the neighbour
-  // list and the mesh candidates were built: one pass, one parallel region. Sub-spheres of
-  // clumps have zero inverse mass and inertia: the kick leaves them alone, and drift_bodies()
-  // puts them back where their body is, so their displacements are measured after it.
+  const std::ptrdiff_t nb = static_cast<std::ptrdiff_t>(b.size());
+  const bool clumps = nb > 0, meshes = !world_.meshes.empty();
+  const double t_new = state_.time + dt;
+  for (MeshWall& m : world_.meshes) m.deform_to(t_new);
+  int threads = threads_for(p.size());
+  begin_force_evaluation(t_new, threads);
+  const ForcePass pass{dt, half_dt, !domain_ && meshes};
+  ContactCounts counts;
+  // How far the spheres now are from where the neighbour list and the mesh candidates were
+  // built, measured as they move.
   double list_moved2 = 0.0, mesh_moved2 = 0.0;
-#pragma omp parallel for schedule(static) \
-    reduction(max                         \
-              : list_moved2, mesh_moved2) if (n > kMinParallel)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    p.v[i] += (half_dt * p.inv_mass[i]) * p.force[i];
-    p.omega[i] += (half_dt * p.inv_inertia[i]) * p.torque[i];
-    p.x[i] += dt * p.v[i];
-    if (!clumps) {
+  const auto rebuild_due = [&] {
+    return domain_ || neighbor_list_outdated(list_moved2, list_) ||
+           mesh_candidates_outdated(t_new, mesh_moved2);
+  };
+#pragma omp parallel num_threads(threads)
+  {
+    // Kick and drift of the free spheres; a clump's sub-spheres (zero inverse mass) are placed
+    // from their clump in the next loop, which writes none of this loop's data.
+#pragma omp for schedule(static) nowait reduction(max : list_moved2, mesh_moved2)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      if (clumps && p.body[i] != kFreeBody) continue;
+      p.v[i] += (half_dt * p.inv_mass[i]) * p.force[i];
+      p.omega[i] += (half_dt * p.inv_inertia[i]) * p.torque[i];
+      p.x[i] += dt * p.v[i];
+      if constexpr (Rolling::needs_spin_axis) spin_axis_[i] = spin_axis_of(p.omega[i]);
       list_moved2 = std::max(list_moved2, norm2(p.x[i] - list_.x_at_build[i]));
       if (meshes) mesh_moved2 = std::max(mesh_moved2, norm2(p.x[i] - state_.mesh_x_at_build[i]));
     }
+#pragma omp for schedule(static) reduction(max : list_moved2, mesh_moved2)
+    for (std::ptrdiff_t k = 0; k < nb; ++k) {
+      kick_clump(b, static_cast<std::size_t>(k), half_dt);
+      drift_clump(b, static_cast<std::size_t>(k), dt);
+      place_sub_spheres(b, static_cast<std::size_t>(k), world_.clump_templates[b.template_index[k]],
+                        p);
+      for (std::uint32_t s = b.first[k]; s < b.first[k] + b.count[k]; ++s) {
+        if constexpr (Rolling::needs_spin_axis) spin_axis_[s] = spin_axis_of(p.omega[s]);
+        list_moved2 = std::max(list_moved2, norm2(p.x[s] - list_.x_at_build[s]));
+        if (meshes) mesh_moved2 = std::max(mesh_moved2, norm2(p.x[s] - state_.mesh_x_at_build[s]));
+      }
+    }
+    // Every thread reads the same displacements after the loop's barrier, so takes the same
+    // branch.
+    if (!rebuild_due()) force_pass(rolling, pass, true, counts);
   }
-  if (clumps) {
-    kick_bodies(half_dt);
-    drift_bodies(dt);
-    std::tie(list_moved2, mesh_moved2) = largest_displacements();
+  if (rebuild_due()) {
+    // A rebuild may renumber the spheres (sort_particles), which leaves the largest
+    // displacement as it is.
+    if (domain_) {
+      // A decomposed run rebuilds when some rank must, as the serial run over all spheres
+      // does: both decisions in one reduction (neither depends on the other's rebuild).
+      std::uint64_t due[2] = {neighbor_list_outdated(list_moved2, list_),
+                              mesh_candidates_outdated(t_new, mesh_moved2)};
+      domain_->comm().sum(due);
+      if (due[0] > 0) rebuild_neighbors();
+      if (due[1] > 0) rebuild_mesh_candidates(t_new);
+    } else {
+      if (neighbor_list_outdated(list_moved2, list_)) rebuild_neighbors();
+      if (mesh_candidates_outdated(t_new, mesh_moved2)) rebuild_mesh_candidates(t_new);
+    }
+    threads = threads_for(p.size());
+    begin_force_evaluation(t_new, threads);
+#pragma omp parallel num_threads(threads)
+    force_pass(rolling, pass, false, counts);
   }
-  const double t_new = state_.time + dt;
-  for (MeshWall& m : world_.meshes) m.deform_to(t_new);
-  // A rebuild may renumber the spheres (sort_particles), which leaves the largest displacement
-  // as it is.
-  if (domain_) {
-    // A decomposed run rebuilds when some rank must, as the serial run over all spheres does:
-    // both decisions in one reduction (neither depends on the other's rebuild).
-    std::uint64_t due[2] = {neighbor_list_outdated(list_moved2, list_),
-                            mesh_candidates_outdated(t_new, mesh_moved2)};
-    domain_->comm().sum(due);
-    if (due[0] > 0) rebuild_neighbors();
-    if (due[1] > 0) rebuild_mesh_candidates(t_new);
-  } else {
-    if (neighbor_list_outdated(list_moved2, list_)) rebuild_neighbors();
-    if (mesh_candidates_outdated(t_new, mesh_moved2)) rebuild_mesh_candidates(t_new);
+  end_force_evaluation(counts);
+  if (meshes) {
+    if (domain_) {
+      commit_owned_records(dt);
+    } else {
+      const bool close_window = (state_.steps + 1) % world_.wear.options.window_steps == 0;
+      for (TriangleFields& fields : state_.mesh_fields) fields.end_step(dt, close_window);
+    }
   }
-  compute_forces(t_new, dt, half_dt);  // with the spheres' closing half kick
-  if (clumps) {
-    kick_bodies(half_dt);
-    drift_bodies(0.0);  // sub-sphere velocities of the new state
-  }
-  commit_mesh_records(dt);
   state_.time += dt;
   ++state_.steps;
 }
 
-void Solver::compute_forces(double time, double spring_dt, double closing_half_dt) {
-  force_time_ = time;
-  poses_.clear();
-  for (const MeshWall& m : world_.meshes) poses_.push_back(m.pose(time));
-  std::visit([this, spring_dt](const auto& rolling) { own_contacts(rolling, spring_dt); },
-             world_.rolling);
-  gather_partner_shares(closing_half_dt);
-  if (world_.bodies.size() > 0) reduce_to_bodies();
-  if (domain_) count_owned_contacts();
+// The initial forces: no spring advances (the first step's evaluation adds the tangential
+// displacement of that step, and no time has passed yet), no kick, no wall record committed.
+void Solver::compute_forces(double time) {
+  const int threads = threads_for(world_.particles.size());
+  begin_force_evaluation(time, threads);
+  ContactCounts counts;
+  std::visit(
+      [&](const auto& rolling) {
+#pragma omp parallel num_threads(threads)
+        force_pass(rolling, ForcePass{0.0, 0.0, false}, false, counts);
+      },
+      world_.rolling);
+  end_force_evaluation(counts);
 }
 
-void Solver::reduce_to_bodies() {
-  Bodies& b = world_.bodies;
-  const Particles& p = world_.particles;
-  const std::ptrdiff_t nb = static_cast<std::ptrdiff_t>(b.size());
-#pragma omp parallel for schedule(static) if (parallel_bodies())
-  for (std::ptrdiff_t k = 0; k < nb; ++k) {
-    Vec3 f = b.mass[k] * world_.gravity, t{};
-    for (std::uint32_t s = b.first[k]; s < b.first[k] + b.count[k]; ++s) {
-      f += p.force[s];
-      t += p.torque[s] + cross(p.x[s] - b.x[k], p.force[s]);
-    }
-    b.force[k] = f;
-    b.torque[k] = t;
-  }
-}
-
-void Solver::kick_bodies(double half_dt) {
-  Bodies& b = world_.bodies;
-  const std::ptrdiff_t nb = static_cast<std::ptrdiff_t>(b.size());
-#pragma omp parallel for schedule(static) if (parallel_bodies())
-  for (std::ptrdiff_t k = 0; k < nb; ++k) {
-    b.v[k] += (half_dt / b.mass[k]) * b.force[k];
-    b.angular_momentum[k] = half_kick_angular(b.angular_momentum[k], b.torque[k], 2.0 * half_dt);
-    b.omega[k] = angular_velocity_world(b.q[k], b.angular_momentum[k], b.inv_inertia[k]);
-  }
-}
-
-void Solver::drift_bodies(double dt) {
-  Bodies& b = world_.bodies;
-  const std::ptrdiff_t nb = static_cast<std::ptrdiff_t>(b.size());
-#pragma omp parallel for schedule(static) if (parallel_bodies())
-  for (std::ptrdiff_t k = 0; k < nb; ++k) {
-    if (dt > 0.0) {
-      b.x[k] += dt * b.v[k];
-      b.q[k] = drift_orientation(b.q[k], b.angular_momentum[k], b.inv_inertia[k], dt);
-      b.omega[k] = angular_velocity_world(b.q[k], b.angular_momentum[k], b.inv_inertia[k]);
-    }
-    place_sub_spheres(b, static_cast<std::size_t>(k), world_.clump_templates[b.template_index[k]],
-                      world_.particles);
-  }
-}
-
-// Pass 1, per particle i: its own half-list row (one evaluation per touching pair, the share
-// of partner j stored in the entry) and its walls. Writes only i's force and torque.
+// Called by every thread of the enclosing parallel region (a team of one outside any): the
+// spin axes unless the drift wrote them, pass 1, pass 2 with the closing kick, the clump sums
+// (with their closing kick and their sub-spheres placed), the wall commit, each after the
+// barrier that makes the data it reads complete. Blocks of passes 1 and 2 and of the commit
+// are sized by the time each thread took last step (the pile costs more than the stream).
 template <class Rolling>
-void Solver::own_contacts(const Rolling& rolling, double dt) {
+void Solver::force_pass(const Rolling& rolling, const ForcePass& pass, bool spin_axes_ready,
+                        ContactCounts& counts) {
+  Particles& p = world_.particles;
+  Bodies& b = world_.bodies;
+  const std::size_t n = p.size();
+  if constexpr (Rolling::needs_spin_axis) {
+    if (!spin_axes_ready) {
+      const std::ptrdiff_t n_signed = static_cast<std::ptrdiff_t>(n);
+#pragma omp for schedule(static)
+      for (std::ptrdiff_t i = 0; i < n_signed; ++i) spin_axis_[i] = spin_axis_of(p.omega[i]);
+    }
+  }
+  double started = omp_get_wtime();
+  const auto [begin, end] = contact_blocks_.share(n);
+  own_contacts(rolling, pass.dt, begin, end, counts);
+  contact_blocks_.record(omp_get_wtime() - started);
+#pragma omp barrier
+  started = omp_get_wtime();
+  const auto [g_begin, g_end] = gather_blocks_.share(n);
+  gather_partner_shares(pass.closing_half_dt, g_begin, g_end);
+  gather_blocks_.record(omp_get_wtime() - started);
+  const std::ptrdiff_t nb = static_cast<std::ptrdiff_t>(b.size());
+  if (nb == 0 && !pass.commit) return;
+#pragma omp barrier
+#pragma omp for schedule(static) nowait
+  for (std::ptrdiff_t k = 0; k < nb; ++k) {
+    sum_clump(b, p, world_.gravity, static_cast<std::size_t>(k));
+    if (pass.closing_half_dt > 0.0) {
+      kick_clump(b, static_cast<std::size_t>(k), pass.closing_half_dt);
+      // The sub-spheres' velocities of the new state.
+      place_sub_spheres(b, static_cast<std::size_t>(k), world_.clump_templates[b.template_index[k]],
+                        p);
+    }
+  }
+  if (!pass.commit) return;
+  if (nb > 0) {
+#pragma omp barrier
+  }
+  started = omp_get_wtime();
+  const auto [c_begin, c_end] = commit_blocks_.share(triangle_offset_.back());
+  commit_mesh_records(pass.dt, c_begin, c_end);
+  commit_blocks_.record(omp_get_wtime() - started);
+}
+
+// Pass 1, per particle i of [begin, end): its own half-list row (one evaluation per touching
+// pair, the share of partner j stored in the entry) and its walls. Writes only i's force and
+// torque; adds the touching contacts to `counts`.
+template <class Rolling>
+void Solver::own_contacts(const Rolling& rolling, double dt, std::size_t begin, std::size_t end,
+                          ContactCounts& counts) {
   Particles& p = world_.particles;
   const MaterialTable& mt = world_.materials;
   const ContactOptions opt = world_.contact;
   const std::size_t n_particles = p.size();
-  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(n_particles);
   std::uint64_t touching = 0, wall_touching = 0, mesh_touching = 0;
-  if constexpr (Rolling::needs_spin_axis) {
-    // One square root per body per step instead of two per contact.
-    spin_axis_.resize(n_particles);
-#pragma omp parallel for schedule(static) if (n > kMinParallel)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-      const double w = norm(p.omega[i]);
-      spin_axis_[i] = w > 0.0 ? p.omega[i] * (1.0 / w) : Vec3{};
-    }
-  }
-  // Blocks sized by the time each thread took last step (the pile costs more than the stream).
-  const int threads = threads_for(n_particles);
-  contact_blocks_.prepare(threads);
-#pragma omp parallel num_threads(threads) reduction(+ : touching, wall_touching, mesh_touching)
-  {
-    const double started = omp_get_wtime();
-    const auto [begin, end] = contact_blocks_.share(n_particles);
-    for (std::size_t i = begin; i < end; ++i) {
-      const Vec3 xi = p.x[i];
-      const double ri = p.radius[i];
-      Vec3 f{}, t{};
-      for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
-        const std::uint32_t j = list_.partner[k];
-        const Vec3 d = xi - p.x[j];
-        const double dist2 = norm2(d);
-        const double rj = p.radius[j];
-        const double r_sum = ri + rj;
-        if (dist2 >= r_sum * r_sum) {
-          if (state_.pair_touching[k]) {
-            state_.pair_touching[k] = 0;
-            state_.pair_springs.set(k, ContactHistory{});
-            state_.pair_share[list_.share_slot[k]] = PartnerShare{};
-          }
-          continue;
+  for (std::size_t i = begin; i < end; ++i) {
+    const Vec3 xi = p.x[i];
+    const double ri = p.radius[i];
+    Vec3 f{}, t{};
+    for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
+      const std::uint32_t j = list_.partner[k];
+      const Vec3 d = xi - p.x[j];
+      const double dist2 = norm2(d);
+      const double rj = p.radius[j];
+      const double r_sum = ri + rj;
+      if (dist2 >= r_sum * r_sum) {
+        if (state_.pair_touching[k]) {
+          state_.pair_touching[k] = 0;
+          state_.pair_springs.set(k, ContactHistory{});
+          state_.pair_share[list_.share_slot[k]] = PartnerShare{};
         }
-        state_.pair_touching[k] = 1;
-        ++touching;
-        const double dist = std::sqrt(dist2);
-        ContactFrame c;
-        c.n = d * (1.0 / dist);
-        c.overlap = r_sum - dist;
-        c.r_eff = ri * rj / r_sum;
-        c.m_eff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
-        // Contact point in the middle of the overlap (PHYSICS.md A4: cri = ri − δ/2).
-        c.lever_i = ri - 0.5 * c.overlap;
-        c.lever_j = rj - 0.5 * c.overlap;
-        c.omega_i = p.omega[i];
-        c.omega_j = p.omega[j];
-        if constexpr (Rolling::needs_spin_axis) {
-          c.spin_axis_i = spin_axis_[i];
-          c.spin_axis_j = spin_axis_[j];
-        }
-        c.v_rel = (p.v[i] + cross(c.omega_i, -c.lever_i * c.n)) -
-                  (p.v[j] + cross(c.omega_j, c.lever_j * c.n));
-        if constexpr (Rolling::needs_inertia) {
-          // Ai et al. (2011): Ir = 1.4 (mi Ri² · mj Rj²) / (mi Ri² + mj Rj²) (PHYSICS.md A5).
-          const double ai = p.mass[i] * ri * ri, aj = p.mass[j] * rj * rj;
-          c.rolling_inertia = 1.4 * ai * aj / (ai + aj);
-        }
-        Vec3 no_rolling;
-        ContactHistoryRef h = state_.pair_springs.at(k, no_rolling);
-        const ContactResult r =
-            evaluate_contact(c, mt.pair(p.material[i], p.material[j]), opt, rolling, dt, h);
-        f += r.force;
-        t += r.torque_i;
-        state_.pair_share[list_.share_slot[k]] = PartnerShare{r.force, r.torque_j};
+        continue;
       }
-      // Only the planes that were within the skin at the last rebuild (find_near_walls).
-      const auto plane_contact = [&](std::size_t w) {
-        const PlaneWall& wall = world_.walls[w];
-        const std::size_t slot = w * n_particles + i;
-        const WallContactPoint wc = wall.contact(xi, ri);
-        if (wc.overlap <= 0.0) {
-          if (state_.wall_touching[slot]) {
-            state_.wall_touching[slot] = 0;
-            state_.wall_springs.set(slot, ContactHistory{});
-          }
-          return;
-        }
-        state_.wall_touching[slot] = 1;
-        ++wall_touching;
-        ContactFrame c;
-        c.n = wc.normal;
-        c.overlap = wc.overlap;
-        c.r_eff = ri;
-        c.m_eff = p.mass[i];
-        c.lever_i = ri - 0.5 * wc.overlap;
-        c.omega_i = p.omega[i];
-        if constexpr (Rolling::needs_spin_axis) c.spin_axis_i = spin_axis_[i];
-        c.v_rel = p.v[i] + cross(c.omega_i, -c.lever_i * c.n) - wc.wall_velocity;
-        if constexpr (Rolling::needs_inertia) c.rolling_inertia = 1.4 * p.mass[i] * ri * ri;
-        Vec3 no_rolling;
-        ContactHistoryRef h = state_.wall_springs.at(slot, no_rolling);
-        const ContactResult r =
-            evaluate_contact(c, mt.pair(p.material[i], wall.material), opt, rolling, dt, h);
-        f += r.force;
-        t += r.torque_i;
-      };
-      for (std::uint64_t near = near_walls_[i]; near != 0; near &= near - 1)
-        plane_contact(static_cast<std::size_t>(std::countr_zero(near)));
-      for (std::size_t w = kMaskedWalls; w < world_.walls.size(); ++w) plane_contact(w);
-      if (!world_.meshes.empty()) mesh_touching += mesh_contacts(i, rolling, dt, f, t);
-      p.force[i] = f;
-      p.torque[i] = t;
+      state_.pair_touching[k] = 1;
+      ++touching;
+      const double dist = std::sqrt(dist2);
+      ContactFrame c;
+      c.n = d * (1.0 / dist);
+      c.overlap = r_sum - dist;
+      c.r_eff = ri * rj / r_sum;
+      c.m_eff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
+      // Contact point in the middle of the overlap (PHYSICS.md A4: cri = ri − δ/2).
+      c.lever_i = ri - 0.5 * c.overlap;
+      c.lever_j = rj - 0.5 * c.overlap;
+      c.omega_i = p.omega[i];
+      c.omega_j = p.omega[j];
+      if constexpr (Rolling::needs_spin_axis) {
+        c.spin_axis_i = spin_axis_[i];
+        c.spin_axis_j = spin_axis_[j];
+      }
+      c.v_rel = (p.v[i] + cross(c.omega_i, -c.lever_i * c.n)) -
+                (p.v[j] + cross(c.omega_j, c.lever_j * c.n));
+      if constexpr (Rolling::needs_inertia) {
+        // Ai et al. (2011): Ir = 1.4 (mi Ri² · mj Rj²) / (mi Ri² + mj Rj²) (PHYSICS.md A5).
+        const double ai = p.mass[i] * ri * ri, aj = p.mass[j] * rj * rj;
+        c.rolling_inertia = 1.4 * ai * aj / (ai + aj);
+      }
+      Vec3 no_rolling;
+      ContactHistoryRef h = state_.pair_springs.at(k, no_rolling);
+      const ContactResult r =
+          evaluate_contact(c, mt.pair(p.material[i], p.material[j]), opt, rolling, dt, h);
+      f += r.force;
+      t += r.torque_i;
+      state_.pair_share[list_.share_slot[k]] = PartnerShare{r.force, r.torque_j};
     }
-    contact_blocks_.record(omp_get_wtime() - started);
+    // Only the planes that were within the skin at the last rebuild (find_near_walls).
+    const auto plane_contact = [&](std::size_t w) {
+      const PlaneWall& wall = world_.walls[w];
+      const std::size_t slot = w * n_particles + i;
+      const WallContactPoint wc = wall.contact(xi, ri);
+      if (wc.overlap <= 0.0) {
+        if (state_.wall_touching[slot]) {
+          state_.wall_touching[slot] = 0;
+          state_.wall_springs.set(slot, ContactHistory{});
+        }
+        return;
+      }
+      state_.wall_touching[slot] = 1;
+      ++wall_touching;
+      ContactFrame c;
+      c.n = wc.normal;
+      c.overlap = wc.overlap;
+      c.r_eff = ri;
+      c.m_eff = p.mass[i];
+      c.lever_i = ri - 0.5 * wc.overlap;
+      c.omega_i = p.omega[i];
+      if constexpr (Rolling::needs_spin_axis) c.spin_axis_i = spin_axis_[i];
+      c.v_rel = p.v[i] + cross(c.omega_i, -c.lever_i * c.n) - wc.wall_velocity;
+      if constexpr (Rolling::needs_inertia) c.rolling_inertia = 1.4 * p.mass[i] * ri * ri;
+      Vec3 no_rolling;
+      ContactHistoryRef h = state_.wall_springs.at(slot, no_rolling);
+      const ContactResult r =
+          evaluate_contact(c, mt.pair(p.material[i], wall.material), opt, rolling, dt, h);
+      f += r.force;
+      t += r.torque_i;
+    };
+    for (std::uint64_t near = near_walls_[i]; near != 0; near &= near - 1)
+      plane_contact(static_cast<std::size_t>(std::countr_zero(near)));
+    for (std::size_t w = kMaskedWalls; w < world_.walls.size(); ++w) plane_contact(w);
+    if (!world_.meshes.empty()) mesh_touching += mesh_contacts(i, rolling, dt, f, t);
+    p.force[i] = f;
+    p.torque[i] = t;
   }
-  contact_blocks_.rebalance();
-  state_.counts.particle_particle = touching;
-  state_.counts.particle_wall = wall_touching;
-  state_.counts.particle_mesh = mesh_touching;
+#pragma omp atomic
+  counts.particle_particle += touching;
+#pragma omp atomic
+  counts.particle_wall += wall_touching;
+#pragma omp atomic
+  counts.particle_mesh += mesh_touching;
 }
 
 // The candidates of particle i in three passes: find the contacts (one per touched surface
@@ -694,69 +772,58 @@ std::uint64_t Solver::mesh_contacts(std::size_t i, const Rolling& rolling, doubl
   return touching;
 }
 
-void Solver::commit_mesh_records(double dt) {
-  if (world_.meshes.empty()) return;
-  if (domain_) return commit_owned_records(dt);
+// The wall-record commit of triangles [begin, end) (numbered over all meshes), each
+// triangle's contacts in particle order, with the velocities at the end of the step.
+void Solver::commit_mesh_records(double dt, std::size_t begin, std::size_t end) {
   const Particles& p = world_.particles;
-  const std::size_t triangles = triangle_offset_.back();
-  const int threads = threads_for(state_.mesh_candidates.size());
   const WallWear& wear = world_.wear;
-  commit_blocks_.run(triangles, threads, [&](std::size_t begin, std::size_t end) {
-    std::size_t m = 0;
-    for (std::size_t g = begin; g < end; ++g) {
-      while (g >= triangle_offset_[m + 1]) ++m;
-      TriangleFields& fields = state_.mesh_fields[m];
-      const std::uint32_t t = static_cast<std::uint32_t>(g - triangle_offset_[m]);
-      bool touched = false;
-      for (std::uint32_t s = by_triangle_start_[g]; s < by_triangle_start_[g + 1]; ++s) {
-        const auto [k, i] = by_triangle_[s];
-        if (!state_.mesh_touching[k]) continue;
-        const WallContactRecord& rec = mesh_records_[k];
-        const WallWork work =
-            wall_work(rec, wear.on_mesh(m, p.material[i]), wear.options.normal_force, p.mass[i],
-                      p.v[i], p.omega[i], dt);
-        fields.add(t, rec.force_on_wall, work, rec.impact_speed(wear.options.min_impact_speed));
-        touched = true;
-      }
-      if (touched) fields.end_triangle_step(world_.meshes[m].mesh(), t, dt);
+  std::size_t m = 0;
+  for (std::size_t g = begin; g < end; ++g) {
+    while (g >= triangle_offset_[m + 1]) ++m;
+    TriangleFields& fields = state_.mesh_fields[m];
+    const std::uint32_t t = static_cast<std::uint32_t>(g - triangle_offset_[m]);
+    bool touched = false;
+    for (std::uint32_t s = by_triangle_start_[g]; s < by_triangle_start_[g + 1]; ++s) {
+      const auto [k, i] = by_triangle_[s];
+      if (!state_.mesh_touching[k]) continue;
+      const WallContactRecord& rec = mesh_records_[k];
+      const WallWork work = wall_work(rec, wear.on_mesh(m, p.material[i]),
+                                      wear.options.normal_force, p.mass[i], p.v[i], p.omega[i], dt);
+      fields.add(t, rec.force_on_wall, work, rec.impact_speed(wear.options.min_impact_speed));
+      touched = true;
     }
-  });
-  const bool close_window = (state_.steps + 1) % world_.wear.options.window_steps == 0;
-  for (TriangleFields& fields : state_.mesh_fields) fields.end_step(dt, close_window);
+    if (touched) fields.end_triangle_step(world_.meshes[m].mesh(), t, dt);
+  }
 }
 
-// Pass 2, per particle: gravity and the shares of the pairs in which it is the partner, in the
-// transposed list's order (fixed, so the sum does not depend on the thread count). The shares
-// are stored in that order, so this pass reads them front to back, every entry: a pair that does
-// not touch holds +0, and adding +0 leaves a sum unchanged bit for bit unless the sum is −0,
-// which these sums never are (each starts from +0 in pass 1, and x + y is −0 only when both
-// are −0).
-void Solver::gather_partner_shares(double closing_half_dt) {
+// Pass 2, per particle of [begin, end): gravity and the shares of the pairs in which it is the
+// partner, in the transposed list's order (fixed, so the sum does not depend on the thread
+// count). The shares are stored in that order, so this pass reads them front to back, every
+// entry: a pair that does not touch holds +0, and adding +0 leaves a sum unchanged bit for bit
+// unless the sum is −0, which these sums never are (each starts from +0 in pass 1, and x + y is
+// −0 only when both are −0).
+void Solver::gather_partner_shares(double closing_half_dt, std::size_t begin, std::size_t end) {
   Particles& p = world_.particles;
   const Vec3 g = world_.gravity;
-  const std::size_t n = p.size();
-  const int threads = threads_for(n);
   const bool kick = closing_half_dt > 0.0;
-  gather_blocks_.run(n, threads, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) {
-      // A clump's weight acts on the clump (reduce_to_bodies), not on each sub-sphere, whose
-      // `mass` is the clump's for the contact law.
-      Vec3 f = p.body[i] == kFreeBody ? p.force[i] + p.mass[i] * g : p.force[i];
-      Vec3 t = p.torque[i];
-      for (std::uint32_t s = list_.in_start[i]; s < list_.in_start[i + 1]; ++s) {
-        f -= state_.pair_share[s].force;
-        t += state_.pair_share[s].torque;
-      }
-      p.force[i] = f;
-      p.torque[i] = t;
-      // The closing half kick of the step, while f and t are in registers (a clump's
-      // sub-sphere, of zero inverse mass, is left alone: its clump is kicked in step()).
-      if (kick) {
-        p.v[i] += (closing_half_dt * p.inv_mass[i]) * f;
-        p.omega[i] += (closing_half_dt * p.inv_inertia[i]) * t;
-      }
+  for (std::size_t i = begin; i < end; ++i) {
+    // A clump's weight acts on the clump (sum_clump), not on each sub-sphere, whose `mass` is
+    // the clump's for the contact law.
+    Vec3 f = p.body[i] == kFreeBody ? p.force[i] + p.mass[i] * g : p.force[i];
+    Vec3 t = p.torque[i];
+    for (std::uint32_t s = list_.in_start[i]; s < list_.in_start[i + 1]; ++s) {
+      f -= state_.pair_share[s].force;
+      t += state_.pair_share[s].torque;
     }
-  });
+    p.force[i] = f;
+    p.torque[i] = t;
+    // The closing half kick of the step, while f and t are in registers (a clump's sub-sphere,
+    // of zero inverse mass, is left alone: its clump is kicked after the clump sums).
+    if (kick) {
+      p.v[i] += (closing_half_dt * p.inv_mass[i]) * f;
+      p.omega[i] += (closing_half_dt * p.inv_inertia[i]) * t;
+    }
+  }
 }
 
 }  // namespace chutewear

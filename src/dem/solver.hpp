@@ -158,37 +158,41 @@ class Solver {
   /// Whether the mesh candidates must be rebuilt for the meshes posed at `time`, given the
   /// square of the largest sphere displacement since their build.
   bool mesh_candidates_outdated(double time, double largest_moved2) const;
-  /// The squares of the largest sphere displacements since the neighbour list's build and
-  /// since the mesh candidates' build, in one pass over the positions.
-  std::pair<double, double> largest_displacements() const;
-  /// Evaluates all forces at `time`; `spring_dt` is the time over which contact springs advance
-  /// (0 for the initial evaluation, which records no wear). With `closing_half_dt` > 0 (a
-  /// step) each sphere also gets its closing half kick as soon as its force is complete.
-  void compute_forces(double time, double spring_dt, double closing_half_dt);
+  /// What a force evaluation does besides passes 1 and 2.
+  struct ForcePass {
+    double dt;               ///< the step's: springs advance and walls wear over it (0: none)
+    double closing_half_dt;  ///< > 0: the spheres' and clumps' closing half kick
+    bool commit;             ///< the wall records are committed in the region (serial, meshes)
+  };
   template <class Rolling>
-  void own_contacts(const Rolling& rolling, double spring_dt);
+  void step_with(const Rolling& rolling);
+  /// Evaluates the initial forces at `time`: no spring advances, no kick, no wear recorded.
+  void compute_forces(double time);
+  /// Before a force evaluation's parallel region of `threads` threads: the mesh poses at
+  /// `time`, the spin-axis array sized, the timed blocks prepared.
+  void begin_force_evaluation(double time, int threads);
+  /// After it: the blocks rebalanced, the contact counts stored (over all ranks).
+  void end_force_evaluation(const ContactCounts& counts);
+  /// The force evaluation and what follows it in a step, run by every thread of the enclosing
+  /// parallel region; `spin_axes_ready` when the drift wrote them.
+  template <class Rolling>
+  void force_pass(const Rolling& rolling, const ForcePass& pass, bool spin_axes_ready,
+                  ContactCounts& counts);
+  template <class Rolling>
+  void own_contacts(const Rolling& rolling, double spring_dt, std::size_t begin, std::size_t end,
+                    ContactCounts& counts);
   /// Adds the mesh contacts of particle i to f and t; returns how many touch.
   template <class Rolling>
   std::uint64_t mesh_contacts(std::size_t i, const Rolling& rolling, double dt, Vec3& f, Vec3& t);
-  /// Pass 2: gravity and the partners' shares, then the closing half kick if closing_half_dt > 0.
-  void gather_partner_shares(double closing_half_dt);
-  /// Sums the sub-spheres' forces and torques onto their clumps (PHYSICS.md A8) plus gravity.
-  void reduce_to_bodies();
-  /// The clump loops run in parallel by their sub-spheres' count (a clump's work is that of
-  /// placing its sub-spheres, each with a rotation).
-  bool parallel_bodies() const {
-    return static_cast<std::ptrdiff_t>(world_.particles.size()) > kMinParallel;
-  }
-  /// Half kick of the clumps (translation and NO_SQUISH angular momentum), with the new ω.
-  void kick_bodies(double half_dt);
-  /// Drift of the clumps over dt (position, orientation) and placement of their sub-spheres.
-  void drift_bodies(double dt);
+  /// Pass 2 of particles [begin, end): gravity and the partners' shares, then the closing half
+  /// kick if closing_half_dt > 0.
+  void gather_partner_shares(double closing_half_dt, std::size_t begin, std::size_t end);
   /// Lists each triangle's candidates in particle order (the commit's transpose).
   void index_candidates_by_triangle();
-  /// Commits this step's wall contact records to the per-triangle fields, triangles in
-  /// parallel, each triangle's contacts in particle order, with the velocities at the end of
-  /// the step.
-  void commit_mesh_records(double dt);
+  /// Commits this step's wall contact records of triangles [begin, end) to the per-triangle
+  /// fields, each triangle's contacts in particle order, with the velocities at the end of the
+  /// step (the triangles of all meshes numbered mesh after mesh).
+  void commit_mesh_records(double dt, std::size_t begin, std::size_t end);
 
   World& world_;
   SolverSettings settings_;

@@ -4,8 +4,6 @@
 // on a plate costs far more per particle than the stream falling onto it).
 #pragma once
 
-#include <omp.h>
-
 #include <cstddef>
 #include <utility>
 #include <vector>
@@ -17,9 +15,9 @@ namespace chutewear {
 /// as fractions of n, so they survive insertions and deletions. Which thread takes an item
 /// never changes a result (each item's sums have a fixed order), only the balance.
 ///
-/// Use: `blocks.prepare(threads)`; inside `#pragma omp parallel num_threads(threads)`,
-/// `auto [b, e] = blocks.share(n)`, the loop over [b, e), `blocks.record(seconds)`; after the
-/// region, `blocks.rebalance()`.
+/// Use: `blocks.prepare(threads)`; inside `#pragma omp parallel num_threads(threads)` (several
+/// loops may share one region), `auto [b, e] = blocks.share(n)`, the loop over [b, e),
+/// `blocks.record(seconds)`; after the region, `blocks.rebalance()`.
 class TimedBlocks {
  public:
   /// Before the parallel region: starts from equal blocks when the thread count changed.
@@ -32,21 +30,6 @@ class TimedBlocks {
   /// Moves the boundaries towards equal times (half-way, so that one disturbed step does not
   /// throw the split off).
   void rebalance();
-
-  /// All of the above for a loop without reductions: body(begin, end) on each of `threads`
-  /// threads, then the rebalance.
-  template <class Body>
-  void run(std::size_t n, int threads, Body&& body) {
-    prepare(threads);
-#pragma omp parallel num_threads(threads)
-    {
-      const double started = omp_get_wtime();
-      const auto [begin, end] = share(n);
-      body(begin, end);
-      record(omp_get_wtime() - started);
-    }
-    rebalance();
-  }
 
  private:
   std::vector<double> boundary_;  // size threads + 1, 0 … 1
