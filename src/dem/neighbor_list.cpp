@@ -19,65 +19,57 @@ std::size_t part_begin(std::size_t size, std::size_t parts, std::size_t t) {
   return size * t / parts;
 }
 
-// Stable counting sort of the indices 0 .. keys.size()-1 by their key (< key_count): start gets
-// key_count + 1 entries, and place(k, s) is called once per index k with its position s in the
-// sorted order (indices grouped by key, start[c] the first position of key c, ascending within
-// each key). Thread t counts the keys of its contiguous part of the indices (count is that
-// scratch); the counts of one key are turned into offsets in thread order, so every part places
-// its indices behind those of the parts before it, and the result is the serial one for any
-// thread count.
-template <class Place>
-void counting_sort(std::span<const std::uint32_t> keys, std::size_t key_count, bool parallel,
-                   std::vector<std::uint32_t>& start, std::vector<std::uint32_t>& count,
-                   Place place) {
-  const std::size_t m = keys.size();
-  std::vector<std::uint32_t> part_total;
-  start.resize(key_count + 1);
-#pragma omp parallel if (parallel)
-  {
-    const std::size_t parts = static_cast<std::size_t>(omp_get_num_threads());
-    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
-#pragma omp single
-    {
-      count.resize(parts * key_count);
-      part_total.resize(parts);
-    }
-    std::uint32_t* const mine = count.data() + t * key_count;
-    std::fill(mine, mine + key_count, 0u);
-    const std::size_t k_begin = part_begin(m, parts, t), k_end = part_begin(m, parts, t + 1);
-    for (std::size_t k = k_begin; k < k_end; ++k) ++mine[keys[k]];
+// Stable counting sort, run by every thread of the enclosing parallel region (a team of one
+// outside any). for_part(t, parts, f) calls f(item, key) for the items of part t of `parts`
+// contiguous parts of the sequence, in order, each key < key_count; place(item, s) is then
+// called once per item with its position s in the sorted order (items grouped by key, ascending
+// within each key), and start gets key_count + 1 entries, start[c] the first position of key c.
+// Each thread counts its part's keys (count holds parts × key_count, part_total parts entries,
+// both sized by the caller); the counts of one key are turned into offsets in part order, so
+// every part places its items behind those of the parts before it, and the result is the
+// serial one for any thread count. The last thread passes the item count to on_total before the
+// items are placed. Three barriers; the caller adds one before reading what place wrote.
+template <class ForPart, class OnTotal, class Place>
+void counting_sort(ForPart for_part, std::size_t key_count, std::vector<std::uint32_t>& count,
+                   std::vector<std::uint32_t>& part_total, std::vector<std::uint32_t>& start,
+                   OnTotal on_total, Place place) {
+  const std::size_t parts = static_cast<std::size_t>(omp_get_num_threads());
+  const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+  std::uint32_t* const mine = count.data() + t * key_count;
+  std::fill(mine, mine + key_count, 0u);
+  for_part(t, parts, [&](const auto&, std::uint32_t key) { ++mine[key]; });
 #pragma omp barrier
-    // Per key of this thread's key range: each part's offset among the key's indices, and the
-    // key's total in start[c].
-    const std::size_t c_begin = part_begin(key_count, parts, t);
-    const std::size_t c_end = part_begin(key_count, parts, t + 1);
-    std::uint32_t range_total = 0;
-    for (std::size_t c = c_begin; c < c_end; ++c) {
-      std::uint32_t sum = 0;
-      for (std::size_t u = 0; u < parts; ++u) {
-        const std::uint32_t v = count[u * key_count + c];
-        count[u * key_count + c] = sum;
-        sum += v;
-      }
-      start[c] = sum;
-      range_total += sum;
+  // Per key of this thread's key range: each part's offset among the key's items, and the key's
+  // total in start[c].
+  const std::size_t c_begin = part_begin(key_count, parts, t);
+  const std::size_t c_end = part_begin(key_count, parts, t + 1);
+  std::uint32_t range_total = 0;
+  for (std::size_t c = c_begin; c < c_end; ++c) {
+    std::uint32_t sum = 0;
+    for (std::size_t u = 0; u < parts; ++u) {
+      const std::uint32_t v = count[u * key_count + c];
+      count[u * key_count + c] = sum;
+      sum += v;
     }
-    part_total[t] = range_total;
-#pragma omp barrier
-    std::uint32_t offset = 0;
-    for (std::size_t u = 0; u < t; ++u) offset += part_total[u];
-    for (std::size_t c = c_begin; c < c_end; ++c) {
-      const std::uint32_t total = start[c];
-      start[c] = offset;
-      offset += total;
-    }
-    if (t + 1 == parts) start[key_count] = static_cast<std::uint32_t>(m);
-#pragma omp barrier
-    for (std::size_t k = k_begin; k < k_end; ++k) {
-      const std::uint32_t c = keys[k];
-      place(static_cast<std::uint32_t>(k), start[c] + mine[c]++);
-    }
+    start[c] = sum;
+    range_total += sum;
   }
+  part_total[t] = range_total;
+#pragma omp barrier
+  std::uint32_t offset = 0;
+  for (std::size_t u = 0; u < t; ++u) offset += part_total[u];
+  for (std::size_t c = c_begin; c < c_end; ++c) {
+    const std::uint32_t total = start[c];
+    start[c] = offset;
+    offset += total;
+  }
+  if (t + 1 == parts) {
+    start[key_count] = offset;
+    on_total(offset);
+  }
+#pragma omp barrier
+  for_part(t, parts,
+           [&](const auto& item, std::uint32_t key) { place(item, start[key] + mine[key]++); });
 }
 
 // A candidate pair of particle indices, lower < higher.
@@ -115,48 +107,47 @@ struct Grid {
   }
 };
 
-// Scratch of the build, kept by the calling thread from one build to the next: arrays allocated
-// afresh cost a page fault per 4 KiB on every rebuild, which on the benchmark machine took as
-// long as the whole pair scan.
+// What one thread found in its part of the spheres before the grid is laid out.
+struct PartBounds {
+  double lo[3], hi[3];
+  double r_max;
+  std::size_t first_bad;  // the first sphere whose position is not finite, or n
+};
+
+// Scratch of the build, shared by the threads of its parallel region and kept by the calling
+// thread from one build to the next: arrays allocated afresh cost a page fault per 4 KiB on every
+// rebuild, which on the benchmark machine took as long as the whole pair scan.
 struct Workspace {
   Grid grid;
   std::vector<std::uint32_t> cell_index;            // cell of each particle
   std::vector<std::uint32_t> counts;                // scratch of counting_sort
+  std::vector<std::uint32_t> part_total;            // of counting_sort, per thread
+  std::vector<PartBounds> bounds;                   // per thread
   std::vector<std::vector<IndexPair>> block_pairs;  // pairs found by each block of slots
-  std::vector<std::uint32_t> lower, higher;         // every pair's indices, in block order
+  std::size_t first_bad = 0;                        // of all spheres
 };
 
-// Steps 1–2 of the build: bounding box, cell size, parallel counting sort of the spheres into
-// cells, and the spheres copied in cell order.
-void make_grid(const std::vector<Vec3>& x, const std::vector<double>& radius,
-               std::span<const std::uint32_t> body, double cell, bool parallel, Workspace& ws) {
-  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(x.size());
-  double lo_x = std::numeric_limits<double>::max(), lo_y = lo_x, lo_z = lo_x;
-  double hi_x = -lo_x, hi_y = hi_x, hi_z = hi_x;
-  std::ptrdiff_t first_bad = n;  // the first sphere whose position is not finite
-#pragma omp parallel for schedule(static) if (parallel) reduction(min                            \
-                                                                  : lo_x, lo_y, lo_z, first_bad) \
-    reduction(max                                                                                \
-              : hi_x, hi_y, hi_z)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    if (!(std::isfinite(x[i].x) && std::isfinite(x[i].y) && std::isfinite(x[i].z)))
-      first_bad = std::min(first_bad, i);
-    lo_x = std::min(lo_x, x[i].x);
-    lo_y = std::min(lo_y, x[i].y);
-    lo_z = std::min(lo_z, x[i].z);
-    hi_x = std::max(hi_x, x[i].x);
-    hi_y = std::max(hi_y, x[i].y);
-    hi_z = std::max(hi_z, x[i].z);
+// Step 1 of the build (one thread): the bounding box of the threads' parts, the cell size and
+// the grid's dimensions. Sets ws.first_bad to the first sphere whose position is not finite
+// (n if none), leaving the grid unset then.
+void lay_out_grid(std::size_t n, double skin, std::size_t parts, Workspace& ws) {
+  double lo[3], hi[3], r_max = 0.0;
+  ws.first_bad = n;
+  for (int d = 0; d < 3; ++d) {
+    lo[d] = std::numeric_limits<double>::max();
+    hi[d] = -lo[d];
   }
-  if (first_bad < n) {
-    const Vec3& p = x[static_cast<std::size_t>(first_bad)];
-    throw RunError("sphere " + std::to_string(first_bad) + " (of radius " +
-                   number_text(radius[static_cast<std::size_t>(first_bad)]) +
-                   " m) is at a position that is not finite (" + number_text(p.x) + ", " +
-                   number_text(p.y) + ", " + number_text(p.z) +
-                   "): the run has become unstable; a smaller time step (time_step) may help");
+  for (std::size_t t = 0; t < parts; ++t) {
+    const PartBounds& b = ws.bounds[t];
+    ws.first_bad = std::min(ws.first_bad, b.first_bad);
+    r_max = std::max(r_max, b.r_max);
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = std::min(lo[d], b.lo[d]);
+      hi[d] = std::max(hi[d], b.hi[d]);
+    }
   }
-  const Vec3 lo{lo_x, lo_y, lo_z}, hi{hi_x, hi_y, hi_z};
+  if (ws.first_bad < n) return;
+  double cell = 2.0 * r_max + skin;
   // A few escaped particles must not blow up the grid: grow cells until there are at most
   // ~16 cells per particle (a coarse grid is still correct, only slower), and never more than
   // an int (and the uint32 cell index) holds. The list does not depend on the cell size, only
@@ -177,141 +168,193 @@ void make_grid(const std::vector<Vec3>& x, const std::vector<double>& radius,
   g.nx = static_cast<int>(cells_along(0));
   g.ny = static_cast<int>(cells_along(1));
   g.nz = static_cast<int>(cells_along(2));
-  g.lo = lo;
+  g.lo = {lo[0], lo[1], lo[2]};
   g.inv_cell = 1.0 / cell;
   const std::size_t n_cells = static_cast<std::size_t>(g.nx) * g.ny * g.nz;
-  ws.cell_index.resize(x.size());
-#pragma omp parallel for schedule(static) if (parallel)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
+  g.cell_start.resize(n_cells + 1);
+  ws.counts.resize(std::max(ws.counts.size(), parts * n_cells));
+}
+
+// The pairs of slots [begin, end) of the cell-ordered spheres (step 3 of the build): each
+// unordered pair is tested once, from its lower slot, against the slots after it in its 3×3×3
+// neighbourhood (half the distance tests of a scan of the whole neighbourhood), and written as
+// (lower, higher) particle index. Scanning in cell order keeps the neighbourhood of consecutive
+// spheres in cache; the three cells of a row of the neighbourhood are consecutive, so their
+// spheres are one contiguous run of slots. `row` is the calling thread's scratch.
+void scan_block(const Grid& g, double skin, std::size_t begin, std::size_t end,
+                std::vector<IndexPair>& row, std::vector<IndexPair>& out) {
+  out.clear();
+  std::array<std::pair<std::uint32_t, std::uint32_t>, 9> runs;
+  std::size_t n_runs = 0, cell = std::numeric_limits<std::size_t>::max();
+  for (std::size_t s = begin; s < end; ++s) {
+    const Slot& p = g.slot[s];
     int cx, cy, cz;
-    ws.cell_index[i] = static_cast<std::uint32_t>(g.cell_of(x[i], cx, cy, cz));
-  }
-  g.items.resize(x.size());
-  counting_sort(ws.cell_index, n_cells, parallel, g.cell_start, ws.counts,
-                [&](std::uint32_t k, std::uint32_t s) { g.items[s] = k; });
-  g.slot.resize(x.size());
-  g.body.resize(x.size());
-#pragma omp parallel for schedule(static) if (parallel)
-  for (std::ptrdiff_t s = 0; s < n; ++s) {
-    const std::uint32_t i = g.items[s];
-    g.slot[s] = {x[i], radius[i]};
-    g.body[s] = body.empty() ? kFreeBody : body[i];
+    const std::size_t c = g.cell_of(p.x, cx, cy, cz);
+    if (c != cell) {
+      cell = c;
+      n_runs = 0;
+      std::size_t candidates = 0;
+      const std::size_t x_lo = static_cast<std::size_t>(std::max(cx - 1, 0));
+      const std::size_t x_hi = static_cast<std::size_t>(std::min(cx + 1, g.nx - 1));
+      for (int dz = std::max(cz - 1, 0); dz <= std::min(cz + 1, g.nz - 1); ++dz) {
+        for (int dy = std::max(cy - 1, 0); dy <= std::min(cy + 1, g.ny - 1); ++dy) {
+          const std::size_t row_cell = (static_cast<std::size_t>(dz) * g.ny + dy) * g.nx;
+          runs[n_runs] = {g.cell_start[row_cell + x_lo], g.cell_start[row_cell + x_hi + 1]};
+          candidates += runs[n_runs].second - runs[n_runs].first;
+          ++n_runs;
+        }
+      }
+      if (row.size() < candidates) row.resize(2 * candidates);
+    }
+    const double reach = p.radius + skin;
+    const std::uint32_t own = g.body[s];
+    const std::uint32_t self = g.items[s];
+    const auto after_self = static_cast<std::uint32_t>(s + 1);
+    std::size_t found = 0;
+    for (std::size_t r = 0; r < n_runs; ++r) {
+      for (std::uint32_t t = std::max(runs[r].first, after_self); t < runs[r].second; ++t) {
+        const Slot& q = g.slot[t];
+        const double cut = reach + q.radius;
+        const std::uint32_t j = g.items[t];
+        // Branch-free: the candidate is always written, and kept by advancing the count.
+        const bool keep =
+            (norm2(q.x - p.x) < cut * cut) & ((own == kFreeBody) | (g.body[t] != own));
+        row[found] = {std::min(self, j), std::max(self, j)};
+        found += keep;
+      }
+    }
+    out.insert(out.end(), row.begin(), row.begin() + static_cast<std::ptrdiff_t>(found));
   }
 }
 
 }  // namespace
 
+// One parallel region for the whole build (each region's start is a futex wake-up per thread
+// under passive waiting, docs/performance.md), its steps separated by the barriers of the
+// counting sorts and of the loops whose results another thread reads.
 void build_neighbor_list(const std::vector<Vec3>& x, const std::vector<double>& radius, double skin,
                          NeighborList& out, std::span<const std::uint32_t> body) {
   const std::size_t n = x.size();
   out.skin = skin;
-  out.x_at_build = x;
-  out.partner.clear();
   if (n == 0) {
+    out.x_at_build.clear();
+    out.partner.clear();
     out.row_start.assign(1, 0);
     out.in_start.assign(1, 0);
     out.share_slot.clear();
     return;
   }
-  const bool parallel = n > static_cast<std::size_t>(kMinParallel);
-  const double r_max = *std::max_element(radius.begin(), radius.end());
-  thread_local Workspace ws;  // reused by the next build on this thread (see Workspace)
-  make_grid(x, radius, body, 2.0 * r_max + skin, parallel, ws);
-  const Grid& g = ws.grid;
-
-  // Step 3: the slots (spheres in cell order) are cut into fixed blocks, scanned by the threads
-  // in any order. Each unordered pair is tested once, from its lower slot: the scan of slot s
-  // looks only at the slots after it in its 3×3×3 neighbourhood (half the distance tests of a
-  // scan of the whole neighbourhood), and a pair found is written as (lower, higher) particle
-  // index into its block's buffer. Scanning in cell order keeps the neighbourhood of
-  // consecutive spheres in cache; the three cells of a row of the neighbourhood are consecutive,
-  // so their spheres are one contiguous run of slots.
-  const std::size_t block_size = 256;
+  const int threads = threads_for(n);
+  const std::size_t parts = static_cast<std::size_t>(threads);
+  thread_local Workspace workspace;  // reused by the next build on this thread (see Workspace)
+  Workspace& ws = workspace;         // the calling thread's, shared by the region's threads
+  Grid& g = ws.grid;
+  ws.bounds.resize(parts);
+  ws.part_total.resize(parts);
+  ws.counts.resize(std::max(ws.counts.size(), parts * n));
+  ws.cell_index.resize(n);
+  g.items.resize(n);
+  g.slot.resize(n);
+  g.body.resize(n);
+  out.x_at_build.resize(n);
+  out.row_start.resize(n + 1);
+  out.in_start.resize(n + 1);
+  const std::size_t block_size = 256;  // slots per block of the pair scan
   const std::size_t n_blocks = (n + block_size - 1) / block_size;
-  std::vector<std::vector<IndexPair>>& block_pairs = ws.block_pairs;
-  block_pairs.resize(n_blocks);
-  const std::ptrdiff_t n_blocks_signed = static_cast<std::ptrdiff_t>(n_blocks);
-#pragma omp parallel if (parallel)
+  ws.block_pairs.resize(n_blocks);
+#pragma omp parallel num_threads(threads)
   {
-    std::vector<IndexPair> row;  // candidates of one sphere, written before they are tested
-#pragma omp for schedule(dynamic, 1)
-    for (std::ptrdiff_t b = 0; b < n_blocks_signed; ++b) {
-      const std::size_t begin = static_cast<std::size_t>(b) * block_size;
-      const std::size_t end = std::min(n, begin + block_size);
-      std::vector<IndexPair>& mine = block_pairs[static_cast<std::size_t>(b)];
-      mine.clear();
-      std::array<std::pair<std::uint32_t, std::uint32_t>, 9> runs;
-      std::size_t n_runs = 0, cell = std::numeric_limits<std::size_t>::max();
-      for (std::size_t s = begin; s < end; ++s) {
-        const Slot& p = g.slot[s];
-        int cx, cy, cz;
-        const std::size_t c = g.cell_of(p.x, cx, cy, cz);
-        if (c != cell) {
-          cell = c;
-          n_runs = 0;
-          std::size_t candidates = 0;
-          const std::size_t x_lo = static_cast<std::size_t>(std::max(cx - 1, 0));
-          const std::size_t x_hi = static_cast<std::size_t>(std::min(cx + 1, g.nx - 1));
-          for (int dz = std::max(cz - 1, 0); dz <= std::min(cz + 1, g.nz - 1); ++dz) {
-            for (int dy = std::max(cy - 1, 0); dy <= std::min(cy + 1, g.ny - 1); ++dy) {
-              const std::size_t row_cell = (static_cast<std::size_t>(dz) * g.ny + dy) * g.nx;
-              runs[n_runs] = {g.cell_start[row_cell + x_lo], g.cell_start[row_cell + x_hi + 1]};
-              candidates += runs[n_runs].second - runs[n_runs].first;
-              ++n_runs;
-            }
-          }
-          if (row.size() < candidates) row.resize(2 * candidates);
-        }
-        const double reach = p.radius + skin;
-        const std::uint32_t own = g.body[s];
-        const std::uint32_t self = g.items[s];
-        const auto after_self = static_cast<std::uint32_t>(s + 1);
-        std::size_t found = 0;
-        for (std::size_t r = 0; r < n_runs; ++r) {
-          for (std::uint32_t t = std::max(runs[r].first, after_self); t < runs[r].second; ++t) {
-            const Slot& q = g.slot[t];
-            const double cut = reach + q.radius;
-            const std::uint32_t j = g.items[t];
-            // Branch-free: the candidate is always written, and kept by advancing the count.
-            const bool keep =
-                (norm2(q.x - p.x) < cut * cut) & ((own == kFreeBody) | (g.body[t] != own));
-            row[found] = {std::min(self, j), std::max(self, j)};
-            found += keep;
-          }
-        }
-        mine.insert(mine.end(), row.begin(), row.begin() + static_cast<std::ptrdiff_t>(found));
+    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t i_begin = part_begin(n, parts, t), i_end = part_begin(n, parts, t + 1);
+    // Step 1: the bounding box and largest radius of this thread's part, then the grid.
+    PartBounds bounds{{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
+                       std::numeric_limits<double>::max()},
+                      {-std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(),
+                       -std::numeric_limits<double>::max()},
+                      0.0,
+                      n};
+    for (std::size_t i = i_begin; i < i_end; ++i) {
+      out.x_at_build[i] = x[i];
+      if (!(std::isfinite(x[i].x) && std::isfinite(x[i].y) && std::isfinite(x[i].z)))
+        bounds.first_bad = std::min(bounds.first_bad, i);
+      for (int d = 0; d < 3; ++d) {
+        bounds.lo[d] = std::min(bounds.lo[d], x[i][d]);
+        bounds.hi[d] = std::max(bounds.hi[d], x[i][d]);
       }
+      bounds.r_max = std::max(bounds.r_max, radius[i]);
+    }
+    ws.bounds[t] = bounds;
+#pragma omp barrier
+#pragma omp single
+    lay_out_grid(n, skin, parts, ws);
+    // Every thread reads the same first_bad after the single's barrier.
+    if (ws.first_bad == n) {
+      // Step 2: a counting sort of the spheres into cells; each is copied to its slot in cell
+      // order as it is placed.
+      for (std::size_t i = i_begin; i < i_end; ++i) {
+        int cx, cy, cz;
+        ws.cell_index[i] = static_cast<std::uint32_t>(g.cell_of(x[i], cx, cy, cz));
+      }
+      const auto spheres_of_part = [&](std::size_t u, std::size_t us, auto&& f) {
+        for (std::size_t i = part_begin(n, us, u); i < part_begin(n, us, u + 1); ++i)
+          f(static_cast<std::uint32_t>(i), ws.cell_index[i]);
+      };
+      counting_sort(
+          spheres_of_part, g.cell_start.size() - 1, ws.counts, ws.part_total, g.cell_start,
+          [](std::uint32_t) {},
+          [&](std::uint32_t i, std::uint32_t s) {
+            g.items[s] = i;
+            g.slot[s] = {x[i], radius[i]};
+            g.body[s] = body.empty() ? kFreeBody : body[i];
+          });
+#pragma omp barrier
+      // Step 3: the slots are cut into fixed blocks, scanned by the threads in any order.
+      std::vector<IndexPair> row;  // candidates of one sphere, written before they are tested
+      const std::ptrdiff_t n_blocks_signed = static_cast<std::ptrdiff_t>(n_blocks);
+#pragma omp for schedule(dynamic, 1)
+      for (std::ptrdiff_t b = 0; b < n_blocks_signed; ++b) {
+        const std::size_t begin = static_cast<std::size_t>(b) * block_size;
+        scan_block(g, skin, begin, std::min(n, begin + block_size), row,
+                   ws.block_pairs[static_cast<std::size_t>(b)]);
+      }
+      // Step 4: the pairs in rows by their lower index (a counting sort over the blocks in
+      // block order, so the same for any thread count), then each row sorted by partner: the
+      // list depends only on the set of pairs.
+      const auto pairs_of_part = [&](std::size_t u, std::size_t us, auto&& f) {
+        for (std::size_t b = part_begin(n_blocks, us, u); b < part_begin(n_blocks, us, u + 1); ++b)
+          for (const IndexPair& pair : ws.block_pairs[b]) f(pair, pair.lower);
+      };
+      counting_sort(
+          pairs_of_part, n, ws.counts, ws.part_total, out.row_start,
+          [&](std::uint32_t total) {
+            out.partner.resize(total);
+            out.share_slot.resize(total);
+          },
+          [&](const IndexPair& pair, std::uint32_t s) { out.partner[s] = pair.higher; });
+#pragma omp barrier
+      const std::ptrdiff_t n_signed = static_cast<std::ptrdiff_t>(n);
+#pragma omp for schedule(static)
+      for (std::ptrdiff_t i = 0; i < n_signed; ++i)
+        std::sort(out.partner.begin() + out.row_start[i],
+                  out.partner.begin() + out.row_start[i + 1]);
+      // Step 5: the transpose, by a counting sort on the partner; i stays ascending in each row.
+      const std::size_t m = out.partner.size();
+      const auto entries_of_part = [&](std::size_t u, std::size_t us, auto&& f) {
+        for (std::size_t k = part_begin(m, us, u); k < part_begin(m, us, u + 1); ++k)
+          f(static_cast<std::uint32_t>(k), out.partner[k]);
+      };
+      counting_sort(
+          entries_of_part, n, ws.counts, ws.part_total, out.in_start, [](std::uint32_t) {},
+          [&](std::uint32_t k, std::uint32_t s) { out.share_slot[k] = s; });
     }
   }
-  // The pairs in rows by their lower index (a counting sort over the blocks in block order, so
-  // the same for any thread count), then each row sorted by partner: the list depends only on
-  // the set of pairs.
-  std::vector<std::uint32_t> block_start(n_blocks + 1, 0);
-  for (std::size_t b = 0; b < n_blocks; ++b)
-    block_start[b + 1] = block_start[b] + static_cast<std::uint32_t>(block_pairs[b].size());
-  std::vector<std::uint32_t>&lower = ws.lower, &higher = ws.higher;
-  lower.resize(block_start[n_blocks]);
-  higher.resize(block_start[n_blocks]);
-#pragma omp parallel for schedule(static) if (parallel)
-  for (std::ptrdiff_t b = 0; b < n_blocks_signed; ++b) {
-    const std::vector<IndexPair>& mine = block_pairs[static_cast<std::size_t>(b)];
-    for (std::size_t k = 0; k < mine.size(); ++k) {
-      lower[block_start[b] + k] = mine[k].lower;
-      higher[block_start[b] + k] = mine[k].higher;
-    }
+  if (ws.first_bad < n) {
+    const Vec3& p = x[ws.first_bad];
+    throw RunError("sphere " + std::to_string(ws.first_bad) + " (of radius " +
+                   number_text(radius[ws.first_bad]) + " m) is at a position that is not finite (" +
+                   number_text(p.x) + ", " + number_text(p.y) + ", " + number_text(p.z) +
+                   "): the run has become unstable; a smaller time step (time_step) may help");
   }
-  out.partner.resize(lower.size());
-  counting_sort(lower, n, parallel, out.row_start, ws.counts,
-                [&](std::uint32_t k, std::uint32_t s) { out.partner[s] = higher[k]; });
-  const std::ptrdiff_t n_signed = static_cast<std::ptrdiff_t>(n);
-#pragma omp parallel for schedule(static) if (parallel)
-  for (std::ptrdiff_t i = 0; i < n_signed; ++i)
-    std::sort(out.partner.begin() + out.row_start[i], out.partner.begin() + out.row_start[i + 1]);
-
-  // Step 4: the transpose, by a counting sort on the partner; i stays ascending in each row.
-  out.share_slot.resize(out.partner.size());
-  counting_sort(out.partner, n, parallel, out.in_start, ws.counts,
-                [&](std::uint32_t k, std::uint32_t s) { out.share_slot[k] = s; });
 }
 
 bool neighbor_list_outdated(double largest_moved2, const NeighborList& list) {

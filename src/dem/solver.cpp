@@ -60,7 +60,9 @@ Solver::Solver(World& world, SolverSettings settings, SolverState state,
     throw RunError("checkpoint: contact state does not match the neighbour list or the walls");
   // The shares are not saved: pass 1 rewrites those of the touching pairs before they are read.
   state_.pair_share.assign(pairs, PartnerShare{});
-  find_near_walls();
+  near_walls_.resize(p.size());
+#pragma omp parallel num_threads(threads_for(p.size()))
+  find_near_walls(list_.skin);
   const std::size_t candidates = state_.mesh_candidates.size();
   // Without meshes the candidate state stays empty.
   const std::size_t rows = world_.meshes.empty() ? 0 : p.size() + 1;
@@ -113,26 +115,32 @@ void Solver::rebuild_neighbors() {
   ContactSprings springs;
   springs.assign(fresh.pair_count(), state_.pair_springs.keeps_rolling);
   std::vector<std::uint8_t> touching(fresh.pair_count(), 0);
-  if (!list_.row_start.empty()) {
-    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
-#pragma omp parallel for schedule(static) if (n > kMinParallel)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-      std::uint32_t a = list_.row_start[i];
-      const std::uint32_t a_end = list_.row_start[i + 1];
-      for (std::uint32_t b = fresh.row_start[i]; b < fresh.row_start[i + 1]; ++b) {
-        while (a < a_end && list_.partner[a] < fresh.partner[b]) ++a;
-        if (a < a_end && list_.partner[a] == fresh.partner[b]) {
-          springs.set(b, state_.pair_springs.get(a));
-          touching[b] = state_.pair_touching[a];
+  // One parallel region for the merge and the plane walls near each sphere (independent).
+  const bool merge = !list_.row_start.empty();
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
+  near_walls_.resize(p.size());
+#pragma omp parallel num_threads(threads_for(p.size()))
+  {
+    if (merge) {
+#pragma omp for schedule(static) nowait
+      for (std::ptrdiff_t i = 0; i < n; ++i) {
+        std::uint32_t a = list_.row_start[i];
+        const std::uint32_t a_end = list_.row_start[i + 1];
+        for (std::uint32_t b = fresh.row_start[i]; b < fresh.row_start[i + 1]; ++b) {
+          while (a < a_end && list_.partner[a] < fresh.partner[b]) ++a;
+          if (a < a_end && list_.partner[a] == fresh.partner[b]) {
+            springs.set(b, state_.pair_springs.get(a));
+            touching[b] = state_.pair_touching[a];
+          }
         }
       }
     }
+    find_near_walls(fresh.skin);
   }
   list_ = std::move(fresh);
   state_.pair_springs = std::move(springs);
   state_.pair_touching = std::move(touching);
   state_.pair_share.resize(list_.pair_count());  // +0 until pass 1 writes the touching ones
-  find_near_walls();
   ++state_.rebuilds;
 }
 
@@ -140,14 +148,12 @@ void Solver::rebuild_neighbors() {
 // move, so a plane farther than the skin from a sphere's surface now cannot touch it before the
 // next rebuild: the force loop skips it. Its contact state is ended here, as the force loop
 // would have at its next evaluation (the sphere is not touching it), so the state is the same.
-void Solver::find_near_walls() {
+void Solver::find_near_walls(double reach) {
   const Particles& p = world_.particles;
   const std::size_t n = p.size();
   const std::size_t masked = std::min(world_.walls.size(), kMaskedWalls);
-  const double reach = list_.skin;
-  near_walls_.resize(n);
   const std::ptrdiff_t n_signed = static_cast<std::ptrdiff_t>(n);
-#pragma omp parallel for schedule(static) if (n_signed > kMinParallel)
+#pragma omp for schedule(static)
   for (std::ptrdiff_t i = 0; i < n_signed; ++i) {
     std::uint64_t near = 0;
     for (std::size_t w = 0; w < masked; ++w) {

@@ -127,10 +127,11 @@ class Solver {
 
  private:
   void rebuild_neighbors();
-  /// Marks per sphere the plane walls within the skin of its surface (the others cannot touch
-  /// it before the next rebuild) and ends its contact state with the others. After each build
-  /// of the neighbour list.
-  void find_near_walls();
+  /// Marks per sphere the plane walls within `reach` (the neighbour list's skin) of its surface
+  /// (the others cannot touch it before the next rebuild) and ends its contact state with the
+  /// others. After each build of the neighbour list, by every thread of the enclosing parallel
+  /// region (near_walls_ sized before it).
+  void find_near_walls(double reach);
   /// Plane walls beyond this many are checked for every sphere at every step.
   static constexpr std::size_t kMaskedWalls = 64;
   /// Decomposed runs (solver_domain.cpp): hands every owned sphere with its contact state to
