@@ -154,6 +154,12 @@ void Domain::account_load(std::uint64_t step) {
   owned_now_ = static_cast<std::uint64_t>(std::count(owned.begin(), owned.end(), 1));
 }
 
+void Domain::resume_load(std::uint64_t owned_sphere_steps, std::uint64_t step) {
+  owned_sphere_steps_ = owned_sphere_steps;
+  accounted_step_ = step;
+  owned_now_ = static_cast<std::uint64_t>(std::count(owned.begin(), owned.end(), 1));
+}
+
 std::vector<std::uint64_t> Domain::owned_sphere_steps(std::uint64_t step) {
   std::vector<std::uint64_t> per_rank(static_cast<std::size_t>(comm_.size()), 0);
   per_rank[static_cast<std::size_t>(comm_.rank())] =

@@ -74,6 +74,9 @@ class Domain {
   void account_load(std::uint64_t step);
   /// Per rank, the owned sphere-steps up to `step` (the work each rank did); collective.
   std::vector<std::uint64_t> owned_sphere_steps(std::uint64_t step);
+  /// A resumed run's load: this rank's owned sphere-steps up to `step` (its checkpoint's),
+  /// and the spheres it owns now (call once they are laid out).
+  void resume_load(std::uint64_t owned_sphere_steps, std::uint64_t step);
 
  private:
   RankComm& comm_;

@@ -43,8 +43,8 @@ Solver::Solver(World& world, SolverSettings settings, Domain* domain)
 }
 
 Solver::Solver(World& world, SolverSettings settings, SolverState state,
-               const std::vector<Vec3>& neighbor_positions)
-    : world_(world), settings_(settings), state_(std::move(state)) {
+               const std::vector<Vec3>& neighbor_positions, Domain* domain)
+    : world_(world), settings_(settings), domain_(domain), state_(std::move(state)) {
   if (!world_.wear.resolved(world_.meshes.size())) resolve_wear(world_);
   const Particles& p = world_.particles;
   if (neighbor_positions.size() != p.size())

@@ -97,9 +97,10 @@ class Solver {
   Solver(World& world, SolverSettings settings, Domain* domain = nullptr);
   /// Resumes from a checkpoint: the world holds the saved particles, `state` the saved solver
   /// state and `neighbor_positions` the positions the saved neighbour list was built from (the
-  /// list is rebuilt from them, identically). Throws RunError if they do not fit together.
+  /// list is rebuilt from them, identically). Throws RunError if they do not fit together. A
+  /// decomposed run passes its `domain`, restored with the world by resume_rank.
   Solver(World& world, SolverSettings settings, SolverState state,
-         const std::vector<Vec3>& neighbor_positions);
+         const std::vector<Vec3>& neighbor_positions, Domain* domain = nullptr);
 
   /// Advances one time step.
   void step();
@@ -124,6 +125,10 @@ class Solver {
   const std::vector<Vec3>& neighbor_positions() const { return list_.x_at_build; }
   /// Per-triangle fields of world mesh m.
   const TriangleFields& mesh_fields(std::size_t m) const { return state_.mesh_fields[m]; }
+  /// Decomposed runs (solver_domain.cpp): this rank's part of a checkpoint, every sphere it
+  /// owns with its key, all its contact state (the records of the redistribution) and the
+  /// position it had at the last neighbour build; resume_rank reads them back.
+  std::vector<char> owned_records() const;
 
  private:
   void rebuild_neighbors();
@@ -138,6 +143,10 @@ class Solver {
   /// its owner and ghost holders and lays the received spheres out in key order, at the start
   /// of a rebuild (with the serial run's sort, when due).
   void redistribute();
+  /// Appends sphere i's record (its state, plane-wall slots, mesh candidates, half-list row
+  /// with partner keys) under the keys `key` of the local spheres.
+  void put_record(std::vector<char>& out, std::size_t i,
+                  const std::vector<std::uint64_t>& key) const;
   /// The contact counts over all ranks, each contact counted by the owner of its sphere (of
   /// the pair's first sphere).
   void count_owned_contacts();
@@ -220,5 +229,20 @@ class Solver {
   std::vector<std::uint32_t> by_triangle_start_;
   std::vector<CandidateOf> by_triangle_;
 };
+
+/// A rank's solver state of a resumed decomposed run, for the resume constructor.
+struct RankResume {
+  SolverState state;
+  std::vector<Vec3> neighbor_positions;
+};
+
+/// Resumes this rank of a decomposed run from a checkpoint (solver_domain.cpp): `records` are
+/// the owned_records() of every rank that wrote it, on any grid; the spheres this rank owns or
+/// holds as a ghost on the grid of `domain` (placed as the last redistribution would have, by
+/// their positions then) go into `world.particles` (its next_id kept) in key order, with the
+/// domain's keys, ownership and ghost lists; `shared` holds the state every rank shares (time,
+/// steps, rebuilds, skins, contact counts, mesh fields) and no per-sphere arrays.
+RankResume resume_rank(World& world, Domain& domain, const SolverState& shared,
+                       std::span<const std::vector<char>> records);
 
 }  // namespace chutewear

@@ -6,6 +6,7 @@
 // Contacts are counted and the mesh fields summed once, by the owner of the sphere.
 #include <algorithm>
 #include <cstddef>
+#include <span>
 #include <string>
 
 #include "core/error.hpp"
@@ -49,111 +50,59 @@ struct Arrival {
   Vec3 mesh_x_at_build;
   std::vector<CandidateEntry> candidates;
   std::vector<PairEntry> pairs;
+  Vec3 neighbor_x;  // where the last neighbour list was built (read from a checkpoint only)
 };
 
 ContactHistory negated(const ContactHistory& h) {
   return {-h.shear, -h.rolling};
 }
 
-}  // namespace
+// The rest of a sphere's record after its header (Solver::put_record's order).
+Arrival read_arrival(ByteReader& r, std::size_t walls) {
+  Arrival a;
+  a.h = r.get<SphereHeader>();
+  for (std::size_t w = 0; w < walls; ++w) a.walls.push_back(r.get<WallEntry>());
+  if (a.h.mesh_rows) a.mesh_x_at_build = r.get<Vec3>();
+  for (std::uint32_t k = 0; k < a.h.candidates; ++k)
+    a.candidates.push_back(r.get<CandidateEntry>());
+  for (std::uint32_t k = 0; k < a.h.pairs; ++k) a.pairs.push_back(r.get<PairEntry>());
+  return a;
+}
 
-void Solver::redistribute() {
-  Domain& dom = *domain_;
-  RankComm& comm = dom.comm();
-  Particles& p = world_.particles;
-  const std::size_t n = p.size(), walls = world_.walls.size();
-  // The serial run's sort, at the same rebuilds (sort_due with the global count): new keys.
-  std::vector<std::uint64_t> key = dom.key;
-  if (dom.sort_every() > 0 && dom.global_particles() > kMinSorted &&
-      state_.rebuilds % dom.sort_every() == 0) {
-    double r_max = 0.0;
-    for (const double r : p.radius) r_max = std::max(r_max, r);
-    key = dom.morton_keys(p, 2.0 * comm.max(r_max) + state_.skin);
-  }
-  // The work of a sphere: itself and its half-list pairs (the contact pass's cost).
-  std::vector<std::uint32_t> work(n, 0);
-  for (std::size_t i = 0; i < n; ++i)
-    if (dom.owned[i])
-      work[i] = 1 + (list_.row_start.empty() ? 0 : list_.row_start[i + 1] - list_.row_start[i]);
-  dom.rebalance(p, work);
-  const bool mesh_rows = !state_.mesh_candidates.row_start.empty();
-  std::vector<std::vector<char>> to(static_cast<std::size_t>(comm.size()));
-  std::vector<char> record;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!dom.owned[i]) continue;
-    const std::uint32_t c0 = mesh_rows ? state_.mesh_candidates.row_start[i] : 0;
-    const std::uint32_t c1 = mesh_rows ? state_.mesh_candidates.row_start[i + 1] : 0;
-    const std::uint32_t k0 = list_.row_start.empty() ? 0 : list_.row_start[i];
-    const std::uint32_t k1 = list_.row_start.empty() ? 0 : list_.row_start[i + 1];
-    record.clear();
-    put(record, SphereHeader{key[i], p.id[i], p.x[i], p.v[i], p.omega[i], p.force[i], p.torque[i],
-                             p.radius[i], p.mass[i], p.inv_mass[i], p.inv_inertia[i], p.material[i],
-                             k1 - k0, c1 - c0, mesh_rows, 0});
-    for (std::size_t w = 0; w < walls; ++w) {
-      const std::size_t slot = w * n + i;
-      put(record, WallEntry{state_.wall_touching[slot], state_.wall_springs.get(slot)});
-    }
-    if (mesh_rows) put(record, state_.mesh_x_at_build[i]);
-    for (std::uint32_t k = c0; k < c1; ++k)
-      put(record, CandidateEntry{state_.mesh_candidates.ref[k], state_.mesh_touching[k],
-                                 state_.mesh_springs.get(k)});
-    for (std::uint32_t k = k0; k < k1; ++k)
-      put(record,
-          PairEntry{key[list_.partner[k]], state_.pair_touching[k], state_.pair_springs.get(k)});
-    const int owner = dom.grid().owner(p.x[i]);
-    std::vector<int> targets = dom.grid().ghost_ranks(p.x[i], dom.halo());
-    targets.push_back(owner);
-    for (const int t : targets) {
-      record[offsetof(SphereHeader, owned)] = static_cast<char>(t == owner);
-      std::vector<char>& out = to[static_cast<std::size_t>(t)];
-      out.insert(out.end(), record.begin(), record.end());
-    }
-  }
-  const std::vector<std::vector<char>> from = comm.exchange(to);
-
-  std::vector<Arrival> in;
-  for (const std::vector<char>& bytes : from)
-    for (ByteReader r(bytes); !r.done();) {
-      Arrival& a = in.emplace_back();
-      a.h = r.get<SphereHeader>();
-      for (std::size_t w = 0; w < walls; ++w) a.walls.push_back(r.get<WallEntry>());
-      if (a.h.mesh_rows) a.mesh_x_at_build = r.get<Vec3>();
-      for (std::uint32_t k = 0; k < a.h.candidates; ++k)
-        a.candidates.push_back(r.get<CandidateEntry>());
-      for (std::uint32_t k = 0; k < a.h.pairs; ++k) a.pairs.push_back(r.get<PairEntry>());
-    }
+// Lays the received spheres out in key order: the particles `p` (its next_id kept), the
+// domain's keys and ownership, and in `s` their plane-wall, pair and mesh-candidate state; the
+// pair list as `list` (rows and partners, sorted). An owned sphere's row came from its owner,
+// whose copy of every pair of the sphere is right (all its partners are local there); a pair
+// whose ends swapped in a new Morton order is seen from the other end, where its springs point
+// the other way (as in sort_particles).
+void lay_out(std::vector<Arrival>& in, std::size_t walls, bool mesh_rows, Domain& dom, Particles& p,
+             SolverState& s, NeighborList& list) {
   std::sort(in.begin(), in.end(),
             [](const Arrival& a, const Arrival& b) { return a.h.sphere.key < b.h.sphere.key; });
   const std::size_t m = in.size();
-  for (std::size_t s = 1; s < m; ++s)
-    if (in[s].h.sphere.key == in[s - 1].h.sphere.key)
+  for (std::size_t k = 1; k < m; ++k)
+    if (in[k].h.sphere.key == in[k - 1].h.sphere.key)
       throw RunError("decomposition: a sphere arrived twice on rank " +
-                     std::to_string(comm.rank()));
-
-  // The spheres in key order, and their plane-wall state.
-  Particles local;
-  local.next_id = p.next_id;
-  local.reserve(m);
+                     std::to_string(dom.comm().rank()));
+  const std::uint64_t next_id = p.next_id;
+  p = Particles{};
+  p.next_id = next_id;
+  p.reserve(m);
   dom.key.resize(m);
   dom.owned.resize(m);
-  state_.wall_touching.assign(walls * m, 0);
-  state_.wall_springs.assign(walls * m, state_.wall_springs.keeps_rolling);
-  for (std::size_t s = 0; s < m; ++s) {
-    const SphereHeader& h = in[s].h;
-    append_sphere(local, h.sphere);
-    dom.key[s] = h.sphere.key;
-    dom.owned[s] = h.owned;
+  s.wall_touching.assign(walls * m, 0);
+  s.wall_springs.assign(walls * m, s.wall_springs.keeps_rolling);
+  for (std::size_t k = 0; k < m; ++k) {
+    const SphereHeader& h = in[k].h;
+    append_sphere(p, h.sphere);
+    dom.key[k] = h.sphere.key;
+    dom.owned[k] = h.owned;
     for (std::size_t w = 0; w < walls; ++w) {
-      state_.wall_touching[w * m + s] = in[s].walls[w].touching;
-      state_.wall_springs.set(w * m + s, in[s].walls[w].springs);
+      s.wall_touching[w * m + k] = in[k].walls[w].touching;
+      s.wall_springs.set(w * m + k, in[k].walls[w].springs);
     }
   }
-  world_.particles = std::move(local);
 
-  // The old pair list in the new numbering, for the rebuild's merge. An owned sphere's row came
-  // from its owner, whose copy of every pair of the sphere is right (all its partners are local
-  // there); a pair whose ends swapped in a new Morton order is seen from the other end, where
-  // its springs point the other way (as in sort_particles).
   const auto index_of = [&](std::uint64_t k) -> std::int64_t {
     const auto it = std::lower_bound(dom.key.begin(), dom.key.end(), k);
     return it != dom.key.end() && *it == k ? it - dom.key.begin() : -1;
@@ -164,65 +113,179 @@ void Solver::redistribute() {
     ContactHistory springs;
   };
   std::vector<LocalPair> pairs;
-  for (std::size_t s = 0; s < m; ++s)
-    for (const PairEntry& e : in[s].pairs) {
+  for (std::size_t k = 0; k < m; ++k)
+    for (const PairEntry& e : in[k].pairs) {
       const std::int64_t j = index_of(e.partner);
       if (j < 0) continue;
-      const auto a = static_cast<std::uint32_t>(s), b = static_cast<std::uint32_t>(j);
+      const auto a = static_cast<std::uint32_t>(k), b = static_cast<std::uint32_t>(j);
       pairs.push_back(a < b ? LocalPair{a, b, e.touching, e.springs}
                             : LocalPair{b, a, e.touching, negated(e.springs)});
     }
   std::sort(pairs.begin(), pairs.end(), [](const LocalPair& x, const LocalPair& y) {
     return x.i != y.i ? x.i < y.i : x.j < y.j;
   });
-  NeighborList old;
-  old.row_start.assign(m + 1, 0);
-  state_.pair_springs.assign(0, state_.pair_springs.keeps_rolling);
-  state_.pair_touching.clear();
+  list = NeighborList{};
+  list.row_start.assign(m + 1, 0);
+  s.pair_springs.assign(0, s.pair_springs.keeps_rolling);
+  s.pair_touching.clear();
   for (const LocalPair& e : pairs) {
-    ++old.row_start[e.i + 1];
-    old.partner.push_back(e.j);
-    state_.pair_springs.push_back(e.springs);
-    state_.pair_touching.push_back(e.touching);
+    ++list.row_start[e.i + 1];
+    list.partner.push_back(e.j);
+    s.pair_springs.push_back(e.springs);
+    s.pair_touching.push_back(e.touching);
   }
-  for (std::size_t s = 0; s < m; ++s) old.row_start[s + 1] += old.row_start[s];
-  list_ = std::move(old);
+  for (std::size_t k = 0; k < m; ++k) list.row_start[k + 1] += list.row_start[k];
 
   // Mesh candidates: each sphere's row as its owner had it (built at the same time, for the
   // same position and skin, it is the row this rank would build).
-  if (mesh_rows) {
-    MeshCandidates c;
-    c.row_start.assign(1, 0);
-    state_.mesh_springs.assign(0, state_.mesh_springs.keeps_rolling);
-    state_.mesh_touching.clear();
-    state_.mesh_x_at_build.resize(m);
-    for (std::size_t s = 0; s < m; ++s) {
-      for (const CandidateEntry& e : in[s].candidates) {
-        c.ref.push_back(e.ref);
-        state_.mesh_springs.push_back(e.springs);
-        state_.mesh_touching.push_back(e.touching);
-      }
-      c.row_start.push_back(static_cast<std::uint32_t>(c.ref.size()));
-      state_.mesh_x_at_build[s] = in[s].mesh_x_at_build;
+  if (!mesh_rows) return;
+  MeshCandidates c;
+  c.row_start.assign(1, 0);
+  s.mesh_springs.assign(0, s.mesh_springs.keeps_rolling);
+  s.mesh_touching.clear();
+  s.mesh_x_at_build.resize(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    for (const CandidateEntry& e : in[k].candidates) {
+      c.ref.push_back(e.ref);
+      s.mesh_springs.push_back(e.springs);
+      s.mesh_touching.push_back(e.touching);
     }
-    state_.mesh_candidates = std::move(c);
+    c.row_start.push_back(static_cast<std::uint32_t>(c.ref.size()));
+    s.mesh_x_at_build[k] = in[k].mesh_x_at_build;
+  }
+  s.mesh_candidates = std::move(c);
+}
+
+// The ghost lists of the per-step exchange, from the positions `x` of the neighbour build
+// (the same on the owner's and the holder's side).
+void list_ghosts(Domain& dom, const std::vector<Vec3>& x) {
+  for (auto& l : dom.send) l.clear();
+  for (auto& l : dom.recv) l.clear();
+  for (std::uint32_t s = 0; s < x.size(); ++s) {
+    if (!dom.owned[s]) {
+      dom.recv[static_cast<std::size_t>(dom.grid().owner(x[s]))].push_back(s);
+      continue;
+    }
+    for (const int g : dom.grid().ghost_ranks(x[s], dom.halo()))
+      dom.send[static_cast<std::size_t>(g)].push_back(s);
+  }
+}
+
+}  // namespace
+
+void Solver::put_record(std::vector<char>& out, std::size_t i,
+                        const std::vector<std::uint64_t>& key) const {
+  const Particles& p = world_.particles;
+  const std::size_t n = p.size();
+  const bool mesh_rows = !state_.mesh_candidates.row_start.empty();
+  const std::uint32_t c0 = mesh_rows ? state_.mesh_candidates.row_start[i] : 0;
+  const std::uint32_t c1 = mesh_rows ? state_.mesh_candidates.row_start[i + 1] : 0;
+  const std::uint32_t k0 = list_.row_start.empty() ? 0 : list_.row_start[i];
+  const std::uint32_t k1 = list_.row_start.empty() ? 0 : list_.row_start[i + 1];
+  put(out, SphereHeader{sphere_state(p, i, key[i]), k1 - k0, c1 - c0, mesh_rows, 0});
+  for (std::size_t w = 0; w < world_.walls.size(); ++w) {
+    const std::size_t slot = w * n + i;
+    put(out, WallEntry{state_.wall_touching[slot], state_.wall_springs.get(slot)});
+  }
+  if (mesh_rows) put(out, state_.mesh_x_at_build[i]);
+  for (std::uint32_t k = c0; k < c1; ++k)
+    put(out, CandidateEntry{state_.mesh_candidates.ref[k], state_.mesh_touching[k],
+                            state_.mesh_springs.get(k)});
+  for (std::uint32_t k = k0; k < k1; ++k)
+    put(out, PairEntry{key[list_.partner[k]], state_.pair_touching[k], state_.pair_springs.get(k)});
+}
+
+void Solver::redistribute() {
+  Domain& dom = *domain_;
+  RankComm& comm = dom.comm();
+  const Particles& p = world_.particles;
+  const std::size_t walls = world_.walls.size();
+  // The serial run's sort, at the same rebuilds (sort_due with the global count): new keys.
+  std::vector<std::uint64_t> key = dom.key;
+  if (dom.sort_every() > 0 && dom.global_particles() > kMinSorted &&
+      state_.rebuilds % dom.sort_every() == 0) {
+    double r_max = 0.0;
+    for (const double r : p.radius) r_max = std::max(r_max, r);
+    key = dom.morton_keys(p, 2.0 * comm.max(r_max) + state_.skin);
+  }
+  // The work of a sphere: itself and its half-list pairs (the contact pass's cost).
+  std::vector<std::uint32_t> work(p.size(), 0);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (dom.owned[i])
+      work[i] = 1 + (list_.row_start.empty() ? 0 : list_.row_start[i + 1] - list_.row_start[i]);
+  dom.rebalance(p, work);
+  std::vector<std::vector<char>> to(static_cast<std::size_t>(comm.size()));
+  std::vector<char> record;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!dom.owned[i]) continue;
+    record.clear();
+    put_record(record, i, key);
+    const int owner = dom.grid().owner(p.x[i]);
+    std::vector<int> targets = dom.grid().ghost_ranks(p.x[i], dom.halo());
+    targets.push_back(owner);
+    for (const int t : targets) {
+      record[offsetof(SphereHeader, owned)] = static_cast<char>(t == owner);
+      std::vector<char>& out = to[static_cast<std::size_t>(t)];
+      out.insert(out.end(), record.begin(), record.end());
+    }
+  }
+  const std::vector<std::vector<char>> from = comm.exchange(to);
+  std::vector<Arrival> in;
+  for (const std::vector<char>& bytes : from)
+    for (ByteReader r(bytes); !r.done();) in.push_back(read_arrival(r, walls));
+  // The old pair list in the new numbering, for the rebuild's merge.
+  lay_out(in, walls, !state_.mesh_candidates.row_start.empty(), dom, world_.particles, state_,
+          list_);
+  if (!state_.mesh_candidates.row_start.empty()) {
     mesh_records_.resize(state_.mesh_candidates.size());
     index_candidates_by_triangle();
   }
-
-  // The ghost lists of the per-step exchange, from the same positions on both sides.
-  for (auto& l : dom.send) l.clear();
-  for (auto& l : dom.recv) l.clear();
-  const Particles& q = world_.particles;
-  for (std::uint32_t s = 0; s < m; ++s) {
-    if (!dom.owned[s]) {
-      dom.recv[static_cast<std::size_t>(dom.grid().owner(q.x[s]))].push_back(s);
-      continue;
-    }
-    for (const int g : dom.grid().ghost_ranks(q.x[s], dom.halo()))
-      dom.send[static_cast<std::size_t>(g)].push_back(s);
-  }
+  list_ghosts(dom, world_.particles.x);
   dom.account_load(state_.steps);
+}
+
+std::vector<char> Solver::owned_records() const {
+  std::vector<char> out;
+  for (std::size_t i = 0; i < world_.particles.size(); ++i)
+    if (domain_->owned[i]) {
+      put(out, list_.x_at_build[i]);
+      put_record(out, i, domain_->key);
+    }
+  return out;
+}
+
+RankResume resume_rank(World& world, Domain& domain, const SolverState& shared,
+                       std::span<const std::vector<char>> records) {
+  const DomainGrid& grid = domain.grid();
+  const int me = domain.comm().rank();
+  const std::size_t walls = world.walls.size();
+  std::vector<Arrival> in;
+  for (const std::vector<char>& bytes : records)
+    for (ByteReader r(bytes); !r.done();) {
+      const Vec3 x = r.get<Vec3>();
+      Arrival a = read_arrival(r, walls);
+      // As the last redistribution would have placed it on this grid: owners and ghost holders
+      // from the positions of the neighbour build.
+      const bool owned = grid.owner(x) == me;
+      const std::vector<int> holders = grid.ghost_ranks(x, domain.halo());
+      if (!owned && std::find(holders.begin(), holders.end(), me) == holders.end()) continue;
+      a.h.owned = owned;
+      a.neighbor_x = x;
+      in.push_back(std::move(a));
+    }
+  // The state every rank shares (time, steps, rebuilds, skins, counts, mesh fields); the
+  // per-sphere arrays follow from the records.
+  RankResume out{shared, {}};
+  SolverState& s = out.state;
+  const bool rolling = has_rolling_spring(world.rolling);
+  s.pair_springs.keeps_rolling = s.wall_springs.keeps_rolling = s.mesh_springs.keeps_rolling =
+      rolling;
+  NeighborList list;  // the resume constructor builds it again from the positions
+  lay_out(in, walls, !world.meshes.empty(), domain, world.particles, s, list);
+  out.neighbor_positions.reserve(in.size());
+  for (const Arrival& a : in) out.neighbor_positions.push_back(a.neighbor_x);
+  list_ghosts(domain, out.neighbor_positions);
+  return out;
 }
 
 void Solver::count_owned_contacts() {

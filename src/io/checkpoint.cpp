@@ -18,6 +18,8 @@ namespace chutewear {
 namespace {
 
 constexpr char kMagic[8] = "CHWCKPT";
+constexpr char kManifestMagic[8] = "CHWCKMF";  // a decomposed run's manifest
+constexpr char kRankMagic[8] = "CHWCKRK";      // and a rank's file
 // Version 11 no longer holds the solver's partner shares (rewritten before they are read).
 constexpr std::uint32_t kNoSharesVersion = 11;
 constexpr std::uint32_t kVersion = kNoSharesVersion;
@@ -282,27 +284,75 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
                                         c.rows_written, c.pvd_frames, c.coupling});
 }
 
-Checkpoint read_checkpoint(const std::string& path) {
+void write_checkpoint_manifest(const std::string& path, const CheckpointManifest& m) {
+  write_file_atomically(path, [&m](std::ostream& out) {
+    Writer w(out);
+    w(kManifestMagic);
+    w(kVersion);
+    w(m.ranks);
+    w(m.sequence);
+    w(m.particles);
+    w(m.grid.n);
+    for (const std::vector<double>& cuts : m.grid.cuts) w(cuts);
+    w(m.owned_sphere_steps);
+    fields(w, m.shared);
+    w.finish();
+  });
+}
+
+void write_rank_checkpoint(const std::string& path, const RankCheckpoint& r) {
+  write_file_atomically(path, [&r](std::ostream& out) {
+    Writer w(out);
+    w(kRankMagic);
+    w(kVersion);
+    w(r.case_fingerprint);
+    w(r.ranks);
+    w(r.rank);
+    w(r.sequence);
+    w(r.particles);
+    w(r.records);
+    w.finish();
+  });
+}
+
+std::string read_checkpoint_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": no checkpoint to resume from");
   std::stringstream buf;
   buf << in.rdbuf();
-  Reader r(buf.str(), path);
-  std::array<char, sizeof kMagic> magic{};
-  r(magic);
-  if (std::memcmp(magic.data(), kMagic, sizeof kMagic) != 0)
-    throw InputError(path + ": not a chutewear checkpoint");
+  return buf.str();
+}
+
+namespace {
+
+// A reader of `bytes` past the magic and the format version (checked, with the checksum).
+// Decomposed runs' files are read in this build's version only.
+Reader open_checkpoint(std::string bytes, const std::string& path, const char (&magic)[8],
+                       const char* what, std::uint32_t oldest) {
+  Reader r(std::move(bytes), path);
+  std::array<char, sizeof kMagic> found{};
+  r(found);
+  if (std::memcmp(found.data(), magic, sizeof kMagic) != 0)
+    throw InputError(path + ": not " + what);
   std::uint32_t version = 0;
   r(version);
-  if (version < kOldestVersion || version > kVersion)
+  if (version < oldest || version > kVersion)
     throw InputError(path + ": checkpoint of format version " + std::to_string(version) +
-                     " (this build reads " + std::to_string(kOldestVersion) + " to " +
+                     " (this build reads " + std::to_string(oldest) + " to " +
                      std::to_string(kVersion) + "); rerun from the start");
   r.version = version;
   if (!r.strip_checksum())
     throw InputError(path +
                      ": the checkpoint is damaged (its checksum does not match its content); "
                      "it cannot be resumed: run the case afresh");
+  return r;
+}
+
+}  // namespace
+
+Checkpoint read_checkpoint(const std::string& path) {
+  Reader r = open_checkpoint(read_checkpoint_bytes(path), path, kMagic, "a chutewear checkpoint",
+                             kOldestVersion);
   Checkpoint c;
   fields(r, c);
   if (!r.at_end()) r.truncated();
@@ -311,6 +361,35 @@ Checkpoint read_checkpoint(const std::string& path) {
        {p.id.size(), p.v.size(), p.omega.size(), p.force.size(), p.torque.size(), p.radius.size(),
         p.mass.size(), p.inv_mass.size(), p.inv_inertia.size(), p.material.size(), p.body.size()})
     if (size != p.x.size()) r.truncated();
+  return c;
+}
+
+CheckpointManifest parse_checkpoint_manifest(std::string bytes, const std::string& path) {
+  Reader r = open_checkpoint(std::move(bytes), path, kManifestMagic,
+                             "the manifest of a decomposed run's checkpoint", kVersion);
+  CheckpointManifest m;
+  r(m.ranks);
+  r(m.sequence);
+  r(m.particles);
+  r(m.grid.n);
+  for (std::vector<double>& cuts : m.grid.cuts) r(cuts);
+  r(m.owned_sphere_steps);
+  fields(r, m.shared);
+  if (!r.at_end()) r.truncated();
+  return m;
+}
+
+RankCheckpoint read_rank_checkpoint(const std::string& path) {
+  Reader r = open_checkpoint(read_checkpoint_bytes(path), path, kRankMagic,
+                             "a rank's file of a decomposed run's checkpoint", kVersion);
+  RankCheckpoint c;
+  r(c.case_fingerprint);
+  r(c.ranks);
+  r(c.rank);
+  r(c.sequence);
+  r(c.particles);
+  r(c.records);
+  if (!r.at_end()) r.truncated();
   return c;
 }
 

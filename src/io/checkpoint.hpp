@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dem/bodies.hpp"
+#include "dem/domain_grid.hpp"
 #include "dem/factory.hpp"
 #include "dem/outflow.hpp"
 #include "dem/particles.hpp"
@@ -91,6 +92,29 @@ struct CheckpointView {
   const CouplingState& coupling;
 };
 
+/// A decomposed run's checkpoint (docs/mpi.md, "Checkpoints") is a set: one file per rank with
+/// the spheres it owns (RankCheckpoint) and this manifest, written by rank 0 once every rank's
+/// file is complete, which names the set and holds what all ranks share.
+struct CheckpointManifest {
+  std::uint32_t ranks = 0;      ///< the ranks that wrote the set, one file each
+  std::uint64_t sequence = 0;   ///< 1, 2, … over a run (the files' slot is sequence % 2)
+  std::uint64_t particles = 0;  ///< spheres in all the rank files
+  DomainGrid grid;              ///< the boxes' cuts at the last rebuild (load balance)
+  std::vector<std::uint64_t> owned_sphere_steps;  ///< per rank, the load so far
+  /// Without per-sphere arrays: the solver's time, steps, rebuilds, skins, counts and mesh
+  /// fields (the same on every rank), particles.next_id, the sources, the output schedule.
+  Checkpoint shared;
+};
+
+/// One rank's file of a decomposed run's checkpoint.
+struct RankCheckpoint {
+  std::uint64_t case_fingerprint = 0;
+  std::uint32_t ranks = 0, rank = 0;
+  std::uint64_t sequence = 0;
+  std::uint64_t particles = 0;  ///< spheres in `records`
+  std::vector<char> records;    ///< Solver::owned_records()
+};
+
 /// Writes a checkpoint atomically (temporary file, then rename), streaming it to the file.
 void write_checkpoint(const std::string& path, const CheckpointView& c);
 /// Convenience for an owned checkpoint (tests).
@@ -99,6 +123,18 @@ void write_checkpoint(const std::string& path, const Checkpoint& c);
 /// Reads a checkpoint. Throws InputError naming the file if it is missing, truncated or of
 /// another format version.
 Checkpoint read_checkpoint(const std::string& path);
+
+/// Writes a manifest or a rank's file atomically (a killed write leaves the previous file).
+void write_checkpoint_manifest(const std::string& path, const CheckpointManifest& m);
+void write_rank_checkpoint(const std::string& path, const RankCheckpoint& r);
+
+/// The bytes of a file (a manifest that rank 0 reads and sends to the others). Throws
+/// InputError naming it when it cannot be read ("no checkpoint to resume from").
+std::string read_checkpoint_bytes(const std::string& path);
+/// A manifest from its bytes (read from `path`), and a rank's file. Throw InputError naming
+/// the file if it is not one, truncated, damaged or of another format version.
+CheckpointManifest parse_checkpoint_manifest(std::string bytes, const std::string& path);
+RankCheckpoint read_rank_checkpoint(const std::string& path);
 
 /// FNV-1a 64-bit hash (stable across platforms and runs).
 std::uint64_t fingerprint(const std::string& text);

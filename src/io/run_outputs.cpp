@@ -88,6 +88,15 @@ std::string checkpoint_path(const std::string& dir) {
   return dir + "/checkpoint.bin";
 }
 
+std::string manifest_path(const std::string& dir) {
+  return dir + "/checkpoint_mpi.bin";
+}
+
+std::string rank_checkpoint_path(const std::string& dir, std::uint64_t sequence, int rank) {
+  return dir + "/checkpoint_mpi." + std::to_string(sequence % 2) + "." + std::to_string(rank) +
+         ".bin";
+}
+
 void RunOutputs::write_timeseries_header() {
   timeseries_ << kTimeseriesHeader;
   for (std::size_t m = 0; m < case_.world.meshes.size(); ++m) {
@@ -107,7 +116,14 @@ RunOutputs::RunOutputs(const std::string& dir, const Case& c)
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw RunError(dir + ": cannot create the output folder: " + ec.message());
-  std::filesystem::remove(checkpoint_path(dir), ec);  // a stale one must not be resumed
+  // A stale checkpoint must not be resumed: the serial one, a decomposed run's set.
+  std::filesystem::remove(checkpoint_path(dir), ec);
+  std::filesystem::remove(manifest_path(dir), ec);
+  std::vector<std::filesystem::path> rank_files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec))
+    if (entry.path().filename().string().starts_with("checkpoint_mpi."))
+      rank_files.push_back(entry.path());
+  for (const auto& path : rank_files) std::filesystem::remove(path, ec);
   if (!c.expanded.empty()) write_file_atomically(dir + "/case_expanded.yaml", c.expanded);
   for (const MeshWall& m : c.world.meshes) {
     mesh_pvd_.emplace_back(dir + "/mesh_" + m.name() + ".pvd");

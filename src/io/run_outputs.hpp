@@ -93,5 +93,10 @@ void truncate_csv_after(const std::string& path, std::uint64_t last_step);
 
 /// Path of the checkpoint in an output folder.
 std::string checkpoint_path(const std::string& dir);
+/// A decomposed run's checkpoint (docs/mpi.md): the manifest, and rank `rank`'s file of the
+/// set `sequence` (two slots, by the sequence's parity, so the set being written never
+/// replaces the one the manifest names).
+std::string manifest_path(const std::string& dir);
+std::string rank_checkpoint_path(const std::string& dir, std::uint64_t sequence, int rank);
 
 }  // namespace chutewear

@@ -45,6 +45,17 @@ TimeStepChoice choose_time_step(const Case& c, Diagnostics& diag) {
   return choice;
 }
 
+void check_resumable(const std::string& path, std::uint64_t fingerprint, double checkpoint_dt,
+                     std::uint64_t particles, const Case& c, double dt) {
+  if (fingerprint != c.fingerprint)
+    throw InputError(path + ": written for a different version of " + c.file +
+                     " or of a file it names (a material file); a changed case cannot be "
+                     "resumed, run it afresh");
+  const bool count_fixed = c.factories.empty() && c.outflows.empty();
+  if (checkpoint_dt != dt || (count_fixed && particles != c.world.particles.size()))
+    throw InputError(path + ": time step or particle count differ from " + c.file);
+}
+
 namespace {
 
 // A steady wear rate needs at least this much of the window [s] (kMinBatches batches of a few
@@ -65,14 +76,14 @@ std::size_t particles_touching_meshes(const World& world) {
 
 // Reads the checkpoint of `dir` after checking it belongs to this case.
 Checkpoint load_for_resume(const std::string& dir, Case& c, double dt) {
+  const std::string manifest = manifest_path(dir);
+  if (!std::filesystem::exists(checkpoint_path(dir)) && std::filesystem::exists(manifest)) {
+    const auto ranks = parse_checkpoint_manifest(read_checkpoint_bytes(manifest), manifest).ranks;
+    throw InputError(manifest + ": written by a run over " + std::to_string(ranks) +
+                     " MPI ranks; resume it under mpirun with 2 or more ranks (docs/mpi.md)");
+  }
   Checkpoint ck = read_checkpoint(checkpoint_path(dir));
-  if (ck.case_fingerprint != c.fingerprint)
-    throw InputError(checkpoint_path(dir) + ": written for a different version of " + c.file +
-                     " or of a file it names (a material file); a changed case cannot be "
-                     "resumed, run it afresh");
-  const bool count_fixed = c.factories.empty() && c.outflows.empty();
-  if (ck.dt != dt || (count_fixed && ck.particles.size() != c.world.particles.size()))
-    throw InputError(checkpoint_path(dir) + ": time step or particle count differ from " + c.file);
+  check_resumable(checkpoint_path(dir), ck.case_fingerprint, ck.dt, ck.particles.size(), c, dt);
   return ck;
 }
 

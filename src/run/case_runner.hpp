@@ -47,6 +47,11 @@ struct TimeStepChoice {
 /// the numbers, when it leaves fewer than 10 steps per Hertz contact (PHYSICS.md A6).
 TimeStepChoice choose_time_step(const Case& c, Diagnostics& diag);
 
+/// Throws InputError naming the checkpoint `path` when it was written for another case (its
+/// `fingerprint`), another time step or (without particle sources) another sphere count.
+void check_resumable(const std::string& path, std::uint64_t fingerprint, double checkpoint_dt,
+                     std::uint64_t particles, const Case& c, double dt);
+
 /// Runs the case to its end time (or until stopped) and returns the summary it wrote.
 nlohmann::json run_case(Case& c, const RunOptions& options, Diagnostics& diag);
 

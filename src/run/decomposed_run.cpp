@@ -16,6 +16,7 @@
 #include "io/json_units.hpp"
 #include "io/output_folder.hpp"
 #include "io/run_outputs.hpp"
+#include "run/decomposed_checkpoint.hpp"
 #include "run/particle_sources.hpp"
 
 namespace chutewear {
@@ -62,7 +63,7 @@ nlohmann::json load_summary(const std::vector<std::uint64_t>& owned_sphere_steps
 
 }  // namespace
 
-void check_decomposable(const Case& c, const RunOptions& options, int ranks, const int dims[3]) {
+void check_decomposable(const Case& c, int ranks, const int dims[3]) {
   const std::string why = " with more than one MPI rank (docs/mpi.md); run it on one rank";
   const auto refuse = [&](const std::string& key, const std::string& what) {
     throw InputError(c.file + ": " + key + ": " + what + " not yet supported" + why);
@@ -72,10 +73,6 @@ void check_decomposable(const Case& c, const RunOptions& options, int ranks, con
   if (!c.outflows.empty()) refuse("outflows", "outflows are");
   if (c.chute) refuse("chute", "the coupled chute is");
   if (!c.outputs.trace_ids.empty()) refuse("outputs.trace", "traced particles are");
-  if (options.resume)
-    throw InputError(c.file +
-                     ": --resume: runs over more than one MPI rank write no checkpoint "
-                     "yet, so there is nothing to resume (docs/mpi.md)");
   const std::size_t n = c.world.particles.size();
   if (n < kMinSpheresPerRank * static_cast<std::size_t>(ranks)) {
     std::ostringstream msg;
@@ -105,7 +102,7 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
   omp_set_num_threads(options.threads);
   int dims[3];
   comm.grid_shape(dims);
-  check_decomposable(c, options, comm.size(), dims);
+  check_decomposable(c, comm.size(), dims);
   const TimeStepChoice ts = choose_time_step(c, diag);
   const double dt = ts.dt;
   c.world.wear.options.window_steps = std::max<std::uint64_t>(
@@ -124,45 +121,95 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
   if (comm.any(!lock_error.empty()))
     throw InputError(root ? lock_error : std::string("the output folder was refused on rank 0"));
 
-  // Every rank read the whole case: the grid comes from it alike. Rank 0 starts owning every
-  // sphere and hands them out at the solver's first rebuild.
+  // Rank 0 alone reads the manifest: every rank resumes the set it names.
+  std::optional<DecomposedResume> resumed;
+  if (options.resume) resumed = load_decomposed_checkpoint(comm, options.out_dir, c, dt);
+  if (root) remove_temporaries(options.out_dir);  // of writes a killed run left
+
+  // Every rank read the whole case: the grid comes from it alike. A fresh run's rank 0 starts
+  // owning every sphere and hands them out at the solver's first rebuild; a resumed run's
+  // ranks take theirs from the checkpoint, on the cuts it was written with when the rank count
+  // is the same (on another grid any cuts give the same results: its first rebuild moves them).
   const std::uint64_t particles = c.world.particles.size();
-  Domain domain(comm, grid_of(c, dims), halo_of(c), SolverSettings{}.sort_every,
-                root ? particles : 0, particles);
+  const bool same_ranks =
+      resumed && resumed->manifest.ranks == static_cast<std::uint32_t>(comm.size());
+  Domain domain(comm, same_ranks ? resumed->manifest.grid : grid_of(c, dims), halo_of(c),
+                SolverSettings{}.sort_every, root && !resumed ? particles : 0, particles);
   World gathered;  // on rank 0: every sphere in the serial order, for the outputs
   std::optional<RunOutputs> out;
   if (root) {
     gathered = c.world;
-    out.emplace(options.out_dir, c);
-  } else {
-    c.world.particles = Particles{};
+    if (resumed)
+      out.emplace(options.out_dir, c, resumed->manifest.shared);
+    else
+      out.emplace(options.out_dir, c);
   }
+  if (!root || resumed) c.world.particles = Particles{};
   // The decomposition sorts by the global order at the serial run's rebuilds, not the solver.
   SolverSettings settings{dt, c.skin, c.max_skin};
   settings.sort_every = 0;
-  Solver solver(c.world, settings, &domain);
+  std::optional<Solver> solver_storage;
+  ParticleSources sources(c);  // none: their totals stay zero
+  std::uint64_t frames_written = 1, rows_written = 1, sequence = 0;
+  if (resumed) {
+    const Checkpoint& shared = resumed->manifest.shared;
+    c.world.particles.next_id = shared.particles.next_id;
+    RankResume mine = resume_rank(c.world, domain, shared.solver, resumed->records);
+    // The load so far, unless it was shared among other ranks.
+    domain.resume_load(
+        same_ranks ? resumed->manifest.owned_sphere_steps[static_cast<std::size_t>(comm.rank())]
+                   : 0,
+        shared.solver.steps);
+    solver_storage.emplace(c.world, settings, std::move(mine.state), mine.neighbor_positions,
+                           &domain);
+    sources.restore(shared.sources);
+    frames_written = shared.frames_written;
+    rows_written = shared.rows_written;
+    sequence = resumed->manifest.sequence;
+    resumed->records.clear();
+  } else {
+    solver_storage.emplace(c.world, settings, &domain);
+  }
+  Solver& solver = *solver_storage;
+  const std::uint64_t first_step = solver.step_count();
   const auto gather = [&]() -> const World& {
     domain.gather_particles(c.world.particles, gathered.particles);
     return gathered;
   };
-  ParticleSources sources(c);  // none: their totals stay zero
   const auto due = [dt](double time, double interval, std::uint64_t written) {
     return time >= static_cast<double>(written) * interval - 0.5 * dt;
   };
-  std::uint64_t frames_written = 1, rows_written = 1;
-  {
+  // The next checkpoint is the first one due after the start (the resumed time).
+  std::uint64_t checkpoints_written =
+      1 + static_cast<std::uint64_t>(
+              std::floor((solver.time() + 0.5 * dt) / c.outputs.checkpoint_interval));
+  const PvdSeries::Frames no_frames;
+  const auto checkpoint = [&] {
+    if (root) out->flush();
+    write_decomposed_checkpoint(comm, options.out_dir, c, solver,
+                                {c.world.particles, sources.state(), frames_written, rows_written,
+                                 root ? out->frames() : no_frames, domain},
+                                ++sequence);
+  };
+  if (!resumed) {
     const World& w = gather();
     if (root) {
       out->write_frame(solver, w);
       out->write_timeseries_row(solver, w, sources.state());
     }
+    checkpoint();
   }
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
-  auto last_report = start;
+  auto last_report = start, last_checkpoint = start;
+  const auto wall_interval = std::chrono::duration<double>(options.checkpoint_wall_seconds);
   bool interrupted = false;
   while (solver.step_count() < total_steps) {
-    if (comm.any(options.stop && options.stop->load())) {
+    // One reduction: a stop asked on some rank, and rank 0's wall clock asking for a checkpoint.
+    std::uint64_t flags[2] = {options.stop && options.stop->load() ? 1u : 0u,
+                              root && Clock::now() - last_checkpoint > wall_interval ? 1u : 0u};
+    comm.sum(flags);
+    if (flags[0] > 0) {
       interrupted = true;
       break;
     }
@@ -179,6 +226,12 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
       ++frames_written;
     }
     const auto now = Clock::now();
+    if (due(solver.time(), c.outputs.checkpoint_interval, checkpoints_written) || flags[1] > 0) {
+      checkpoints_written = 1 + static_cast<std::uint64_t>(std::floor(
+                                    (solver.time() + 0.5 * dt) / c.outputs.checkpoint_interval));
+      checkpoint();
+      last_checkpoint = now;
+    }
     if (root && options.on_progress && now - last_report > std::chrono::milliseconds(500)) {
       options.on_progress({solver.step_count(), total_steps, solver.time(), c.end_time,
                            std::chrono::duration<double>(now - start).count()});
@@ -197,6 +250,9 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
       if (root && row) out->write_timeseries_row(solver, w, sources.state());
     }
   }
+  // An interrupted run stops between scheduled outputs: its checkpoint is taken here, so a
+  // resumed run writes exactly the rows and frames an uninterrupted one would have.
+  checkpoint();
   const World& w = gather();
   const std::vector<std::uint64_t> owned_sphere_steps =
       domain.owned_sphere_steps(solver.step_count());
@@ -206,7 +262,7 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
   if (options.on_progress)
     options.on_progress({solver.step_count(), total_steps, solver.time(), c.end_time, wall});
   const double particle_steps =
-      static_cast<double>(particles) * static_cast<double>(solver.step_count());
+      static_cast<double>(particles) * static_cast<double>(solver.step_count() - first_step);
   nlohmann::json summary = {
       {"status", interrupted ? "interrupted" : "completed"},
       {"stopped", interrupted ? "interrupted" : "end_time"},
@@ -216,13 +272,14 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
       {"rayleigh_time", with_unit(ts.report.rayleigh, "s")},
       {"rayleigh_fraction", dt / ts.report.rayleigh},
       {"steps", solver.step_count()},
-      {"resumed_from_step", 0},
+      {"resumed_from_step", first_step},
       {"simulated_time", with_unit(solver.time(), "s")},
       {"threads", options.threads},
       {"mpi_ranks", comm.size()},
       {"mpi_grid", {domain.grid().n[0], domain.grid().n[1], domain.grid().n[2]}},
       {"mpi_load", load_summary(owned_sphere_steps)},
-      {"checkpoint", "none: runs over more than one MPI rank write no checkpoint yet"},
+      {"checkpoint",
+       {{"manifest", "checkpoint_mpi.bin"}, {"sequence", sequence}, {"rank_files", comm.size()}}},
       {"wall_time", with_unit(wall, "s")},
       {"particle_steps_per_second", wall > 0.0 ? particle_steps / wall : 0.0},
       {"neighbor_rebuilds", solver.neighbor_rebuilds()},

@@ -20,7 +20,7 @@ inline constexpr std::size_t kMinSpheresPerRank = 50;
 /// Throws InputError, naming the case file, the key and why, for what a decomposed run over
 /// `ranks` ranks does not support (yet), and for a domain that cannot be cut into that many
 /// boxes sensibly. Depends only on the case, so every rank refuses alike.
-void check_decomposable(const Case& c, const RunOptions& options, int ranks, const int dims[3]);
+void check_decomposable(const Case& c, int ranks, const int dims[3]);
 
 /// Runs the case over the ranks of `comm` (every rank calls it with the same case) and returns
 /// the summary rank 0 wrote (empty elsewhere). Rank 0 alone writes the output folder.

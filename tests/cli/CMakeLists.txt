@@ -13,9 +13,9 @@ set(cli_modules
   test_cli_throughput        90
   test_upscaling             60
   test_cli_transfer_chute    55
+  test_mpi                   50  # mpirun -np 2, 3, 4, resumes: registered where CMake finds MPI
   test_cli_curved_chute      50
   test_sweep                 30
-  test_mpi                   15  # mpirun -np 2 and -np 4: registered where CMake finds MPI
   test_cli_calibration       30
   test_report                25
   test_cli_bundled_cases     20

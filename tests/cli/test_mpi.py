@@ -1,13 +1,18 @@
 # SPDX-License-Identifier: MIT
 """One case decomposed over MPI ranks (docs/mpi.md): `mpirun -np 2` and `mpirun -np 4
 --oversubscribe` give bitwise the serial run's results (timeseries.csv, every particle and
-mesh frame, the summary's figures), and what a decomposed run does not support yet is refused
-on every rank with one message from rank 0, exit 2 and nothing written."""
+mesh frame, the summary's figures); a run stopped by Ctrl-C or by kill -9 of one rank resumes
+from its per-rank checkpoint, on the same or another rank count, to bitwise the same results;
+what a decomposed run does not support yet, and a bad resume, are refused on every rank with
+one message from rank 0, exit 2."""
 import json
 import os
 import re
+import shutil
+import signal
 import subprocess
 import tempfile
+import time
 import unittest
 
 from cli_support import BIN, HERE, pvd_files, run
@@ -31,6 +36,51 @@ def read(path):
         return f.read()
 
 
+def start_mpirun(ranks, *args):
+    return subprocess.Popen([MPIEXEC, "-np", str(ranks), BIN, *args], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, env=ENV)
+
+
+def wait_for(test, p, path, timeout=120):
+    """Waits until `path` exists while the mpirun `p` runs."""
+    deadline = time.time() + timeout
+    while not os.path.exists(path):
+        test.assertIsNone(p.poll(), "the run ended before writing " + path)
+        test.assertLess(time.time(), deadline, "no " + path)
+        time.sleep(0.01)
+
+
+def rank_pids(mpirun_pid):
+    """{rank: pid} of the chutewear processes mpirun started (its children)."""
+    ranks = {}
+    for pid in os.listdir("/proc"):
+        if not pid.isdigit():
+            continue
+        try:
+            with open(f"/proc/{pid}/stat") as f:
+                ppid = int(f.read().rsplit(")", 1)[1].split()[1])
+            if ppid != mpirun_pid:
+                continue
+            with open(f"/proc/{pid}/environ", "rb") as f:
+                env = dict(v.split(b"=", 1) for v in f.read().split(b"\0") if b"=" in v)
+        except OSError:
+            continue
+        if b"OMPI_COMM_WORLD_RANK" in env:
+            ranks[int(env[b"OMPI_COMM_WORLD_RANK"])] = int(pid)
+    return ranks
+
+
+def copy_case(d, edit=lambda text: text):
+    """mpi_pour.yaml (edited) with its STL in folder d; returns its path."""
+    with open(POUR) as f:
+        text = edit(f.read())
+    case = os.path.join(d, "mpi_pour.yaml")
+    with open(case, "w") as f:
+        f.write(text)
+    shutil.copy(os.path.join(HERE, "cases", "plate_mm.stl"), d)
+    return case
+
+
 class DecomposedRunIsTheSerialRun(unittest.TestCase):
     """1100 beads (above kMinSorted = 1024: the Morton sort runs every 8th rebuild, so the global
     order keys are re-assigned many times), five plane walls and a wearing STL plate; 2336
@@ -52,10 +102,11 @@ class DecomposedRunIsTheSerialRun(unittest.TestCase):
     def tearDownClass(cls):
         cls.tmp.cleanup()
 
-    def check_same_as_serial(self, n):
+    def check_same_as_serial(self, n, out=None):
         self.assertEqual(self.serial_run.returncode, 0, self.serial_run.stderr)
-        out, r = self.ranks[n]
-        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        if out is None:
+            out, r = self.ranks[n]
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
         summary = json.loads(read(os.path.join(out, "summary.json")))
         serial = json.loads(read(os.path.join(self.serial, "summary.json")))
         # It was decomposed: n boxes, one per rank.
@@ -95,6 +146,63 @@ class DecomposedRunIsTheSerialRun(unittest.TestCase):
         serial = json.loads(read(os.path.join(self.serial, "summary.json")))
         self.assertEqual(sum(load["owned_sphere_steps"]), serial["particles"] * serial["steps"])
         self.assertLess(load["imbalance"], 1.15)
+
+    def test_checkpoints_per_rank(self):
+        out, _ = self.ranks[2]
+        summary = json.loads(read(os.path.join(out, "summary.json")))
+        # t = 0, 0.01, …, 0.12 (the case's frame interval) and the one at the end.
+        self.assertEqual(summary["checkpoint"],
+                         {"manifest": "checkpoint_mpi.bin", "sequence": 14, "rank_files": 2})
+        self.assertEqual(summary["resumed_from_step"], 0)
+        names = sorted(n for n in os.listdir(out) if n.startswith("checkpoint"))
+        self.assertEqual(names, ["checkpoint_mpi.0.0.bin", "checkpoint_mpi.0.1.bin",
+                                 "checkpoint_mpi.1.0.bin", "checkpoint_mpi.1.1.bin",
+                                 "checkpoint_mpi.bin"])
+
+    def interrupt_and_resume(self, stop, resume_ranks=(2,)):
+        """Runs the case on 2 ranks, stops it with `stop(mpirun)` once frame 5 is written (the
+        checkpoint of frame 4 is then complete), resumes a copy of the folder on each rank
+        count of `resume_ranks` and checks each against the serial run."""
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "parts")
+            p = start_mpirun(2, "run", POUR, "--out", out, "--threads", "1", "--quiet")
+            wait_for(self, p, os.path.join(out, "particles_00005.vtp"))
+            stop(p)
+            _, err = p.communicate(timeout=60)
+            self.assertNotEqual(p.returncode, 0, err)
+            # Before any resume: the folder holds a complete set, short of the end.
+            self.assertTrue(os.path.exists(os.path.join(out, "checkpoint_mpi.bin")))
+            for n in resume_ranks:
+                copy = os.path.join(d, f"np{n}")
+                shutil.copytree(out, copy)
+                r = mpirun(n, "run", POUR, "--out", copy, "--threads", "1", "--quiet",
+                           "--resume")
+                self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+                summary = json.loads(read(os.path.join(copy, "summary.json")))
+                start = summary["resumed_from_step"]
+                self.assertGreater(start, 0)
+                self.check_same_as_serial(n, copy)
+                # On 2 ranks the same boxes, cuts and load as the uninterrupted run; on another
+                # count the load since the resume.
+                load = summary["mpi_load"]["owned_sphere_steps"]
+                if n == 2:
+                    whole = json.loads(read(os.path.join(self.ranks[2][0], "summary.json")))
+                    self.assertEqual(summary["mpi_load"], whole["mpi_load"])
+                else:
+                    self.assertEqual(sum(load), summary["particles"] * (summary["steps"] - start))
+            return err
+
+    def test_ctrl_c_then_resume_on_two_and_three_ranks(self):
+        def ctrl_c(p):
+            p.send_signal(signal.SIGINT)
+        self.interrupt_and_resume(ctrl_c, (2, 3))
+
+    def test_kill_9_of_one_rank_then_resume(self):
+        def kill_rank_1(p):
+            pids = rank_pids(p.pid)
+            self.assertEqual(sorted(pids), [0, 1])
+            os.kill(pids[1], signal.SIGKILL)
+        self.interrupt_and_resume(kill_rank_1)
 
     def test_the_flow_crosses_the_boxes(self):
         # Not a trivial split: contacts and wear happen, and the case has more spheres than
@@ -155,8 +263,97 @@ class DecomposedRunRefuses(unittest.TestCase):
                 dst.write(src.read())
             self.refused(8, case, "particles:", "narrower than the halo")
 
-    def test_resume(self):
-        self.refused(2, POUR, "--resume", "write no checkpoint yet", "--resume")
+
+
+class BadResumes(unittest.TestCase):
+    """A checkpoint set that cannot be resumed: exit 2 from every rank, the reason once
+    (rank 0) naming the file, no hang; the folder stays as it was."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.case = copy_case(cls.tmp.name, lambda t: t.replace("end_time: 0.12", "end_time: 0.02"))
+        cls.done = os.path.join(cls.tmp.name, "done")
+        cls.first = mpirun(2, "run", cls.case, "--out", cls.done, "--threads", "1", "--quiet")
+        with open(os.path.join(cls.done, "summary.json")) as f:
+            cls.slot = json.load(f)["checkpoint"]["sequence"] % 2
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def resume(self, edit, why, ranks=2, case=None):
+        self.assertEqual(self.first.returncode, 0, self.first.stderr)
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "out")
+            shutil.copytree(self.done, out)
+            named = edit(out)
+            # The lock file holds the pid of the last run that took it.
+            def files():
+                return {n: read(os.path.join(out, n)) for n in os.listdir(out)
+                        if n != ".chutewear.lock"}
+            before = files()
+            args = ["run", case or self.case, "--out", out, "--quiet", "--resume"]
+            r = mpirun(ranks, *args, timeout=120) if ranks > 1 else run(*args)
+            self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
+            errors = re.findall(r"^error: .*$", r.stderr, re.M)
+            self.assertEqual(len(errors), 1, r.stderr)
+            self.assertIn(named, errors[0])
+            self.assertIn(why, errors[0])
+            self.assertEqual(files(), before)
+
+    def rank_file(self, out, rank):
+        return os.path.join(out, f"checkpoint_mpi.{self.slot}.{rank}.bin")
+
+    def test_a_missing_rank_file(self):
+        def remove(out):
+            os.remove(self.rank_file(out, 1))
+            return self.rank_file(out, 1)
+        self.resume(remove, "missing: rank 1's file of checkpoint")
+
+    def test_a_damaged_rank_file(self):
+        def damage(out):
+            path = self.rank_file(out, 0)
+            data = bytearray(read(path))
+            data[len(data) // 2] ^= 0xFF
+            with open(path, "wb") as f:
+                f.write(data)
+            return path
+        self.resume(damage, "the checkpoint is damaged")
+
+    def test_a_rank_file_of_another_set(self):
+        def swap(out):
+            other = os.path.join(out, f"checkpoint_mpi.{1 - self.slot}.1.bin")
+            shutil.copy(other, self.rank_file(out, 1))
+            return self.rank_file(out, 1)
+        self.resume(swap, "MPI ranks, not of checkpoint")
+
+    def test_no_checkpoint(self):
+        def remove(out):
+            os.remove(os.path.join(out, "checkpoint_mpi.bin"))
+            return "checkpoint_mpi.bin"
+        self.resume(remove, "no checkpoint to resume from")
+
+    def test_a_changed_case(self):
+        with tempfile.TemporaryDirectory() as d:
+            case = copy_case(d, lambda t: t.replace("end_time: 0.12", "end_time: 0.02")
+                             .replace("restitution: 0.5, sliding", "restitution: 0.6, sliding"))
+            self.resume(lambda out: "checkpoint_mpi.bin", "written for a different version of",
+                        case=case)
+
+    def test_a_serial_resume_of_a_decomposed_checkpoint(self):
+        self.resume(lambda out: "checkpoint_mpi.bin", "written by a run over 2 MPI ranks",
+                    ranks=1)
+
+    def test_a_decomposed_resume_of_a_serial_checkpoint(self):
+        def serial(out):
+            # A fresh run removes the stale checkpoints of the folder, the decomposed set too.
+            r = run("run", self.case, "--out", out, "--quiet")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertEqual([n for n in os.listdir(out) if n.startswith("checkpoint")],
+                             ["checkpoint.bin"])
+            return "checkpoint.bin"
+        self.resume(serial, "written by a run on one rank; resume it without mpirun")
 
 
 if __name__ == "__main__":

@@ -211,5 +211,43 @@ TEST(Checkpoint, DamagedBytesAreRefused) {
   std::filesystem::remove(path);
 }
 
+// A decomposed run's manifest and rank files (docs/mpi.md, "Checkpoints") round-trip, and one
+// kind is not read as the other.
+TEST(Checkpoint, ManifestAndRankFilesRoundTrip) {
+  const std::string dir = testing::TempDir();
+  const std::string manifest = dir + "/chw_ckpt_manifest.bin", rank = dir + "/chw_ckpt_rank.bin";
+  Checkpoint shared = sample();
+  shared.particles = Particles{};
+  shared.particles.next_id = 77;
+  DomainGrid grid;
+  grid.n = {2, 1, 2};
+  grid.cuts = {std::vector<double>{0.05}, {}, std::vector<double>{0.01}};
+  write_checkpoint_manifest(manifest, CheckpointManifest{4, 9, 1100, grid, {5, 6, 7, 8}, shared});
+  const CheckpointManifest m = parse_checkpoint_manifest(read_checkpoint_bytes(manifest), manifest);
+  EXPECT_EQ(m.ranks, 4u);
+  EXPECT_EQ(m.sequence, 9u);
+  EXPECT_EQ(m.particles, 1100u);
+  EXPECT_EQ(m.grid.n, grid.n);
+  EXPECT_EQ(m.grid.cuts, grid.cuts);
+  EXPECT_EQ(m.owned_sphere_steps, (std::vector<std::uint64_t>{5, 6, 7, 8}));
+  EXPECT_EQ(m.shared.particles.next_id, 77u);
+  EXPECT_EQ(m.shared.solver.steps, shared.solver.steps);
+  EXPECT_EQ(m.shared.pvd_frames, shared.pvd_frames);
+  const RankCheckpoint a{shared.case_fingerprint, 4, 2, 9, 3, {'a', 'b', '\0', 'c'}};
+  write_rank_checkpoint(rank, a);
+  const RankCheckpoint b = read_rank_checkpoint(rank);
+  EXPECT_EQ(b.case_fingerprint, a.case_fingerprint);
+  EXPECT_EQ(b.ranks, 4u);
+  EXPECT_EQ(b.rank, 2u);
+  EXPECT_EQ(b.sequence, 9u);
+  EXPECT_EQ(b.particles, 3u);
+  EXPECT_EQ(b.records, a.records);
+  EXPECT_THROW(read_rank_checkpoint(manifest), InputError);
+  EXPECT_THROW(parse_checkpoint_manifest(read_checkpoint_bytes(rank), rank), InputError);
+  EXPECT_THROW(read_checkpoint(rank), InputError);
+  std::filesystem::remove(manifest);
+  std::filesystem::remove(rank);
+}
+
 }  // namespace
 }  // namespace chutewear
