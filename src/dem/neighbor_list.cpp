@@ -24,23 +24,23 @@ std::size_t part_begin(std::size_t size, std::size_t parts, std::size_t t) {
 // contiguous parts of the sequence, in order, each key < key_count; place(item, s) is then
 // called once per item with its position s in the sorted order (items grouped by key, ascending
 // within each key), and start gets key_count + 1 entries, start[c] the first position of key c.
-// Each thread counts its part's keys (count holds parts × key_count, part_total parts entries,
-// both sized by the caller); the counts of one key are turned into offsets in part order, so
-// every part places its items behind those of the parts before it, and the result is the
-// serial one for any thread count. The last thread passes the item count to on_total before the
-// items are placed. Three barriers; the caller adds one before reading what place wrote.
-template <class ForPart, class OnTotal, class Place>
+// Each thread counts its part's keys (count holds parts × key_count, local key_count and
+// part_total parts entries, all sized by the caller); the counts of one key are turned into
+// offsets in part order, so every part places its items behind those of the parts before it,
+// and the result is the serial one for any thread count. Two barriers: thread t turns the counts
+// of its key range into offsets within the range (local) and the range's total; after the
+// second, every thread adds the totals of the ranges before a key's own. One thread calls
+// before_place() before the second barrier; the caller adds one before reading what place wrote.
+template <class ForPart, class BeforePlace, class Place>
 void counting_sort(ForPart for_part, std::size_t key_count, std::vector<std::uint32_t>& count,
-                   std::vector<std::uint32_t>& part_total, std::vector<std::uint32_t>& start,
-                   OnTotal on_total, Place place) {
+                   std::vector<std::uint32_t>& local, std::vector<std::uint32_t>& part_total,
+                   std::vector<std::uint32_t>& start, BeforePlace before_place, Place place) {
   const std::size_t parts = static_cast<std::size_t>(omp_get_num_threads());
   const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
   std::uint32_t* const mine = count.data() + t * key_count;
   std::fill(mine, mine + key_count, 0u);
   for_part(t, parts, [&](const auto&, std::uint32_t key) { ++mine[key]; });
 #pragma omp barrier
-  // Per key of this thread's key range: each part's offset among the key's items, and the key's
-  // total in start[c].
   const std::size_t c_begin = part_begin(key_count, parts, t);
   const std::size_t c_end = part_begin(key_count, parts, t + 1);
   std::uint32_t range_total = 0;
@@ -51,25 +51,27 @@ void counting_sort(ForPart for_part, std::size_t key_count, std::vector<std::uin
       count[u * key_count + c] = sum;
       sum += v;
     }
-    start[c] = sum;
+    local[c] = range_total;
     range_total += sum;
   }
   part_total[t] = range_total;
+  if (t == 0) before_place();
 #pragma omp barrier
-  std::uint32_t offset = 0;
-  for (std::size_t u = 0; u < t; ++u) offset += part_total[u];
-  for (std::size_t c = c_begin; c < c_end; ++c) {
-    const std::uint32_t total = start[c];
-    start[c] = offset;
-    offset += total;
+  // The key ranges' first positions: range_start[u] for the range of thread u.
+  thread_local std::vector<std::uint32_t> range_start, range_end;
+  range_start.assign(parts + 1, 0);
+  range_end.resize(parts);
+  for (std::size_t u = 0; u < parts; ++u) {
+    range_start[u + 1] = range_start[u] + part_total[u];
+    range_end[u] = static_cast<std::uint32_t>(part_begin(key_count, parts, u + 1));
   }
-  if (t + 1 == parts) {
-    start[key_count] = offset;
-    on_total(offset);
-  }
-#pragma omp barrier
-  for_part(t, parts,
-           [&](const auto& item, std::uint32_t key) { place(item, start[key] + mine[key]++); });
+  for (std::size_t c = c_begin; c < c_end; ++c) start[c] = range_start[t] + local[c];
+  if (t + 1 == parts) start[key_count] = range_start[parts];
+  for_part(t, parts, [&](const auto& item, std::uint32_t key) {
+    std::size_t r = 0;
+    while (key >= range_end[r]) ++r;  // the range of the key: a compare for two threads
+    place(item, range_start[r] + local[key] + mine[key]++);
+  });
 }
 
 // A candidate pair of particle indices, lower < higher.
@@ -120,7 +122,8 @@ struct PartBounds {
 struct Workspace {
   Grid grid;
   std::vector<std::uint32_t> cell_index;            // cell of each particle
-  std::vector<std::uint32_t> counts;                // scratch of counting_sort
+  std::vector<std::uint32_t> counts;                // scratch of counting_sort, per thread
+  std::vector<std::uint32_t> local;                 // of counting_sort, per key
   std::vector<std::uint32_t> part_total;            // of counting_sort, per thread
   std::vector<PartBounds> bounds;                   // per thread
   std::vector<std::vector<IndexPair>> block_pairs;  // pairs found by each block of slots
@@ -173,6 +176,7 @@ void lay_out_grid(std::size_t n, double skin, std::size_t parts, Workspace& ws) 
   const std::size_t n_cells = static_cast<std::size_t>(g.nx) * g.ny * g.nz;
   g.cell_start.resize(n_cells + 1);
   ws.counts.resize(std::max(ws.counts.size(), parts * n_cells));
+  ws.local.resize(std::max(ws.local.size(), n_cells));
 }
 
 // The pairs of slots [begin, end) of the cell-ordered spheres (step 3 of the build): each
@@ -252,6 +256,7 @@ void build_neighbor_list(const std::vector<Vec3>& x, const std::vector<double>& 
   ws.bounds.resize(parts);
   ws.part_total.resize(parts);
   ws.counts.resize(std::max(ws.counts.size(), parts * n));
+  ws.local.resize(std::max(ws.local.size(), n));
   ws.cell_index.resize(n);
   g.items.resize(n);
   g.slot.resize(n);
@@ -300,8 +305,8 @@ void build_neighbor_list(const std::vector<Vec3>& x, const std::vector<double>& 
           f(static_cast<std::uint32_t>(i), ws.cell_index[i]);
       };
       counting_sort(
-          spheres_of_part, g.cell_start.size() - 1, ws.counts, ws.part_total, g.cell_start,
-          [](std::uint32_t) {},
+          spheres_of_part, g.cell_start.size() - 1, ws.counts, ws.local, ws.part_total,
+          g.cell_start, [] {},
           [&](std::uint32_t i, std::uint32_t s) {
             g.items[s] = i;
             g.slot[s] = {x[i], radius[i]};
@@ -325,8 +330,10 @@ void build_neighbor_list(const std::vector<Vec3>& x, const std::vector<double>& 
           for (const IndexPair& pair : ws.block_pairs[b]) f(pair, pair.lower);
       };
       counting_sort(
-          pairs_of_part, n, ws.counts, ws.part_total, out.row_start,
-          [&](std::uint32_t total) {
+          pairs_of_part, n, ws.counts, ws.local, ws.part_total, out.row_start,
+          [&] {
+            std::size_t total = 0;
+            for (const std::vector<IndexPair>& pairs : ws.block_pairs) total += pairs.size();
             out.partner.resize(total);
             out.share_slot.resize(total);
           },
@@ -344,7 +351,7 @@ void build_neighbor_list(const std::vector<Vec3>& x, const std::vector<double>& 
           f(static_cast<std::uint32_t>(k), out.partner[k]);
       };
       counting_sort(
-          entries_of_part, n, ws.counts, ws.part_total, out.in_start, [](std::uint32_t) {},
+          entries_of_part, n, ws.counts, ws.local, ws.part_total, out.in_start, [] {},
           [&](std::uint32_t k, std::uint32_t s) { out.share_slot[k] = s; });
     }
   }
