@@ -178,6 +178,7 @@ void RunOutputs::write_checkpoint(const Solver& solver, const World& world,
       CheckpointView{case_.fingerprint, solver.settings().dt, world.particles, world.bodies,
                      solver.state(), solver.neighbor_positions(), sources, frames_written,
                      rows_written, pvd_.frames(), coupling});
+  drop_manifest();
 }
 
 Checkpoint RunOutputs::snapshot(const Solver& solver, const World& world,
@@ -193,6 +194,12 @@ Checkpoint RunOutputs::snapshot(const Solver& solver, const World& world,
 
 void RunOutputs::write_checkpoint(const Checkpoint& snapshot) {
   chutewear::write_checkpoint(checkpoint_path(dir_), snapshot);
+  drop_manifest();
+}
+
+void RunOutputs::drop_manifest() {
+  std::error_code ec;
+  std::filesystem::remove(manifest_path(dir_), ec);
 }
 
 void RunOutputs::write_frame(const Solver& solver, const World& world) {

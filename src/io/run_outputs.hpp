@@ -77,6 +77,9 @@ class RunOutputs {
   std::ofstream trace_file_;
   bool trace_ = false;  // whether the case traces particles
   void write_timeseries_header();
+  // After a checkpoint: a decomposed run's set that this run resumed from is older, and a later
+  // resume must not take it.
+  void drop_manifest();
 };
 
 /// The clump templates as clumps.json writes them: sub-spheres [x, y, z, r] in the principal

@@ -18,6 +18,7 @@
 #include "io/run_outputs.hpp"
 #include "run/chute_answer.hpp"
 #include "run/chute_coupling.hpp"
+#include "run/decomposed_checkpoint.hpp"
 #include "run/liner_life.hpp"
 #include "run/particle_sources.hpp"
 
@@ -76,12 +77,9 @@ std::size_t particles_touching_meshes(const World& world) {
 
 // Reads the checkpoint of `dir` after checking it belongs to this case.
 Checkpoint load_for_resume(const std::string& dir, Case& c, double dt) {
-  const std::string manifest = manifest_path(dir);
-  if (!std::filesystem::exists(checkpoint_path(dir)) && std::filesystem::exists(manifest)) {
-    const auto ranks = parse_checkpoint_manifest(read_checkpoint_bytes(manifest), manifest).ranks;
-    throw InputError(manifest + ": written by a run over " + std::to_string(ranks) +
-                     " MPI ranks; resume it under mpirun with 2 or more ranks (docs/mpi.md)");
-  }
+  // A run decomposed over MPI ranks left a set: read as the serial checkpoint it amounts to.
+  if (!std::filesystem::exists(checkpoint_path(dir)) && std::filesystem::exists(manifest_path(dir)))
+    return set_as_serial(dir, c, dt);
   Checkpoint ck = read_checkpoint(checkpoint_path(dir));
   check_resumable(checkpoint_path(dir), ck.case_fingerprint, ck.dt, ck.particles.size(), c, dt);
   return ck;

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "core/error.hpp"
+#include "dem/solo_comm.hpp"
 #include "io/run_outputs.hpp"
 #include "run/case_runner.hpp"
 
@@ -29,10 +30,6 @@ SolverState shared_state(const SolverState& s) {
 // Rank 0's part of a resume: the manifest's bytes, checked against the case.
 std::string read_manifest(const std::string& dir, const Case& c, double dt) {
   const std::string path = manifest_path(dir);
-  if (!std::filesystem::exists(path) && std::filesystem::exists(checkpoint_path(dir)))
-    throw InputError(checkpoint_path(dir) +
-                     ": written by a run on one rank; resume it without mpirun (a run over "
-                     "several MPI ranks resumes only their own checkpoint_mpi.bin)");
   std::string bytes = read_checkpoint_bytes(path);
   const CheckpointManifest m = parse_checkpoint_manifest(bytes, path);
   check_resumable(path, m.shared.case_fingerprint, m.shared.dt, m.particles, c, dt);
@@ -108,22 +105,78 @@ void write_decomposed_checkpoint(RankComm& comm, const std::string& dir, const C
         manifest_path(dir),
         CheckpointManifest{static_cast<std::uint32_t>(comm.size()), sequence,
                            domain.global_particles(), domain.grid(), load, shared});
+    // A serial checkpoint that this run resumed from is older: a later resume takes the set.
+    std::error_code ec;
+    std::filesystem::remove(checkpoint_path(dir), ec);
   }
   // No rank writes the next set (into the other slot) before the manifest names this one.
   comm.any(false);
 }
 
+DecomposedResume serial_as_set(const Checkpoint& ck, const Case& c) {
+  World world = c.world;
+  world.particles = ck.particles;
+  const std::size_t n = ck.particles.size();
+  // One box holding every sphere, keys 0, 1, … in storage order, all owned.
+  SoloComm solo;
+  Domain all(solo, DomainGrid{}, 0.0, 0, n, n);
+  const Solver solver(world, SolverSettings{ck.dt, c.skin, c.max_skin}, ck.solver,
+                      ck.neighbor_positions, &all);
+  DecomposedResume out;
+  out.manifest.ranks = 1;
+  out.manifest.particles = n;
+  out.manifest.shared = Checkpoint{ck.case_fingerprint,
+                                   ck.dt,
+                                   {},
+                                   {},
+                                   shared_state(ck.solver),
+                                   {},
+                                   ck.sources,
+                                   ck.frames_written,
+                                   ck.rows_written,
+                                   ck.pvd_frames,
+                                   CouplingState{}};
+  out.manifest.shared.particles.next_id = ck.particles.next_id;
+  out.records.push_back(solver.owned_records());
+  return out;
+}
+
+Checkpoint set_as_serial(const std::string& dir, const Case& c, double dt) {
+  SoloComm solo;
+  DecomposedResume set = load_decomposed_checkpoint(solo, dir, c, dt);
+  Checkpoint ck = std::move(set.manifest.shared);
+  World world = c.world;
+  world.particles = Particles{};
+  world.particles.next_id = ck.particles.next_id;
+  Domain all(solo, DomainGrid{}, 0.0, 0, 0, set.manifest.particles);
+  RankResume mine = resume_rank(world, all, ck.solver, set.records);
+  ck.particles = std::move(world.particles);
+  ck.solver = std::move(mine.state);
+  ck.neighbor_positions = std::move(mine.neighbor_positions);
+  return ck;
+}
+
 DecomposedResume load_decomposed_checkpoint(RankComm& comm, const std::string& dir, const Case& c,
                                             double dt) {
   const bool root = comm.rank() == 0;
+  // A serial run's checkpoint: every rank reads it (rank 0 checks it first).
+  const bool serial =
+      !std::filesystem::exists(manifest_path(dir)) && std::filesystem::exists(checkpoint_path(dir));
   std::string bytes, error;
   if (root) try {
-      bytes = read_manifest(dir, c, dt);
+      if (serial) {
+        const Checkpoint ck = read_checkpoint(checkpoint_path(dir));
+        check_resumable(checkpoint_path(dir), ck.case_fingerprint, ck.dt, ck.particles.size(), c,
+                        dt);
+      } else {
+        bytes = read_manifest(dir, c, dt);
+      }
     } catch (const InputError& e) {
       error = e.what();
     }
   if (comm.any(!error.empty()))
     throw InputError(root ? error : std::string("the checkpoint was refused (see rank 0)"));
+  if (comm.any(root && serial)) return serial_as_set(read_checkpoint(checkpoint_path(dir)), c);
   // Rank 0's manifest on every rank: all resume the same set.
   const std::vector<char> sent = comm.all_gather(std::vector<char>(bytes.begin(), bytes.end()));
   DecomposedResume out;

@@ -44,10 +44,19 @@ struct DecomposedResume {
 
 /// Reads the checkpoint set of `dir` (collective): rank 0 reads the manifest, checks it against
 /// the case (fingerprint, time step, sphere count) and sends it to every rank; every rank then
-/// reads the set's rank files. Throws InputError on every rank, the reason (naming the file)
-/// on rank 0, when the manifest is missing, damaged or of another case, or a rank file of the
-/// set is missing, damaged or of another set.
+/// reads the set's rank files. A folder that holds a serial run's checkpoint instead is read as
+/// a set written by one rank (serial_as_set). Throws InputError on every rank, the reason (naming
+/// the file) on rank 0, when the manifest is missing, damaged or of another case, or a rank file of
+/// the set is missing, damaged or of another set.
 DecomposedResume load_decomposed_checkpoint(RankComm& comm, const std::string& dir, const Case& c,
                                             double dt);
+
+/// A serial run's checkpoint as a set written by one rank: every sphere's record with the keys
+/// 0, 1, … of its storage order (the serial order is the decomposition's key order).
+DecomposedResume serial_as_set(const Checkpoint& ck, const Case& c);
+
+/// The checkpoint set of `dir` as a serial run's checkpoint, every sphere in key order (the
+/// serial storage order), for a serial --resume; throws InputError as the set's reading does.
+Checkpoint set_as_serial(const std::string& dir, const Case& c, double dt);
 
 }  // namespace chutewear

@@ -15,7 +15,7 @@ import tempfile
 import time
 import unittest
 
-from cli_support import BIN, HERE, pvd_files, run
+from cli_support import BIN, HERE, interrupt, pvd_files, run
 
 MPIEXEC = os.environ.get("CHUTEWEAR_MPIEXEC", "mpirun")
 POUR = os.path.join(HERE, "cases", "mpi_pour.yaml")
@@ -109,10 +109,11 @@ class DecomposedRunIsTheSerialRun(unittest.TestCase):
             self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
         summary = json.loads(read(os.path.join(out, "summary.json")))
         serial = json.loads(read(os.path.join(self.serial, "summary.json")))
-        # It was decomposed: n boxes, one per rank.
-        self.assertEqual(summary["mpi_ranks"], n)
-        grid = summary["mpi_grid"]
-        self.assertEqual(grid[0] * grid[1] * grid[2], n)
+        # It was decomposed: n boxes, one per rank (a serial run, n = 1, says nothing of ranks).
+        if n > 1:
+            self.assertEqual(summary["mpi_ranks"], n)
+            grid = summary["mpi_grid"]
+            self.assertEqual(grid[0] * grid[1] * grid[2], n)
         for key in ("status", "steps", "simulated_time", "neighbor_rebuilds", "particles",
                     "meshes", "time_step"):
             self.assertEqual(summary[key], serial[key], key)
@@ -175,8 +176,8 @@ class DecomposedRunIsTheSerialRun(unittest.TestCase):
             for n in resume_ranks:
                 copy = os.path.join(d, f"np{n}")
                 shutil.copytree(out, copy)
-                r = mpirun(n, "run", POUR, "--out", copy, "--threads", "1", "--quiet",
-                           "--resume")
+                args = ("run", POUR, "--out", copy, "--threads", "1", "--quiet", "--resume")
+                r = mpirun(n, *args) if n > 1 else run(*args)
                 self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
                 summary = json.loads(read(os.path.join(copy, "summary.json")))
                 start = summary["resumed_from_step"]
@@ -184,6 +185,8 @@ class DecomposedRunIsTheSerialRun(unittest.TestCase):
                 self.check_same_as_serial(n, copy)
                 # On 2 ranks the same boxes, cuts and load as the uninterrupted run; on another
                 # count the load since the resume.
+                if n == 1:
+                    continue
                 load = summary["mpi_load"]["owned_sphere_steps"]
                 if n == 2:
                     whole = json.loads(read(os.path.join(self.ranks[2][0], "summary.json")))
@@ -192,10 +195,34 @@ class DecomposedRunIsTheSerialRun(unittest.TestCase):
                     self.assertEqual(sum(load), summary["particles"] * (summary["steps"] - start))
             return err
 
-    def test_ctrl_c_then_resume_on_two_and_three_ranks(self):
+    def test_ctrl_c_then_resume_on_two_three_and_one_rank(self):
         def ctrl_c(p):
             p.send_signal(signal.SIGINT)
-        self.interrupt_and_resume(ctrl_c, (2, 3))
+        # One rank: a serial run resumes the set, read as its serial checkpoint.
+        self.interrupt_and_resume(ctrl_c, (2, 3, 1))
+
+    def test_a_serial_checkpoint_resumed_on_two_ranks(self):
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "serial")
+            os.mkdir(out)
+            # A stale decomposed set in the folder: the fresh run removes it.
+            np2 = self.ranks[2][0]
+            for name in os.listdir(np2):
+                if name.startswith("checkpoint_mpi"):
+                    shutil.copy(os.path.join(np2, name), out)
+            p = subprocess.Popen([BIN, "run", POUR, "--out", out, "--quiet"],
+                                 stderr=subprocess.PIPE, text=True)
+            wait_for(self, p, os.path.join(out, "particles_00005.vtp"))
+            interrupt(self, p, out)
+            self.assertEqual([n for n in os.listdir(out) if n.startswith("checkpoint")],
+                             ["checkpoint.bin"])
+            r = mpirun(2, "run", POUR, "--out", out, "--threads", "1", "--quiet", "--resume")
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+            self.assertGreater(json.loads(read(os.path.join(out, "summary.json")))
+                               ["resumed_from_step"], 0)
+            self.check_same_as_serial(2, out)
+            # The set it wrote replaced the serial checkpoint it resumed from.
+            self.assertNotIn("checkpoint.bin", os.listdir(out))
 
     def test_kill_9_of_one_rank_then_resume(self):
         def kill_rank_1(p):
@@ -282,7 +309,7 @@ class BadResumes(unittest.TestCase):
     def tearDownClass(cls):
         cls.tmp.cleanup()
 
-    def resume(self, edit, why, ranks=2, case=None):
+    def resume(self, edit, why, case=None):
         self.assertEqual(self.first.returncode, 0, self.first.stderr)
         with tempfile.TemporaryDirectory() as d:
             out = os.path.join(d, "out")
@@ -294,7 +321,7 @@ class BadResumes(unittest.TestCase):
                         if n != ".chutewear.lock"}
             before = files()
             args = ["run", case or self.case, "--out", out, "--quiet", "--resume"]
-            r = mpirun(ranks, *args, timeout=120) if ranks > 1 else run(*args)
+            r = mpirun(2, *args, timeout=120)
             self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
             errors = re.findall(r"^error: .*$", r.stderr, re.M)
             self.assertEqual(len(errors), 1, r.stderr)
@@ -340,20 +367,6 @@ class BadResumes(unittest.TestCase):
                              .replace("restitution: 0.5, sliding", "restitution: 0.6, sliding"))
             self.resume(lambda out: "checkpoint_mpi.bin", "written for a different version of",
                         case=case)
-
-    def test_a_serial_resume_of_a_decomposed_checkpoint(self):
-        self.resume(lambda out: "checkpoint_mpi.bin", "written by a run over 2 MPI ranks",
-                    ranks=1)
-
-    def test_a_decomposed_resume_of_a_serial_checkpoint(self):
-        def serial(out):
-            # A fresh run removes the stale checkpoints of the folder, the decomposed set too.
-            r = run("run", self.case, "--out", out, "--quiet")
-            self.assertEqual(r.returncode, 0, r.stderr)
-            self.assertEqual([n for n in os.listdir(out) if n.startswith("checkpoint")],
-                             ["checkpoint.bin"])
-            return "checkpoint.bin"
-        self.resume(serial, "written by a run on one rank; resume it without mpirun")
 
 
 if __name__ == "__main__":
