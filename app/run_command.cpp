@@ -69,7 +69,7 @@ int run_decomposed_command(const RunArgs& args) {
     Case c = read_case(args.case_path);
     RunOptions options = options_of(args, c);
     const std::string& out_dir = options.out_dir;
-    Diagnostics diag;
+    Diagnostics diag(root);  // every rank warns alike: rank 0 says it
     const bool tty = isatty(STDERR_FILENO) != 0;
     if (root && !args.quiet) {
       std::fprintf(stderr, "chutewear: %s, %zu particles, %d MPI ranks x %d thread(s) -> %s\n",

@@ -168,4 +168,54 @@ std::vector<std::uint64_t> Domain::owned_sphere_steps(std::uint64_t step) {
   return per_rank;
 }
 
+std::vector<SphereState> Domain::all_owned(const Particles& p,
+                                           const std::function<bool(std::size_t)>& pick) {
+  std::vector<char> mine;
+  for (std::size_t i = 0; i < owned.size(); ++i)
+    if (owned[i] && pick(i)) put(mine, sphere_state(p, i, key[i]));
+  const std::vector<char> all = comm_.all_gather(mine);
+  std::vector<SphereState> spheres;
+  spheres.reserve(all.size() / sizeof(SphereState));
+  for (ByteReader in(all); !in.done();) spheres.push_back(in.get<SphereState>());
+  std::sort(spheres.begin(), spheres.end(),
+            [](const SphereState& a, const SphereState& b) { return a.key < b.key; });
+  return spheres;
+}
+
+void Domain::on_appended(std::size_t local_particles) {
+  const std::size_t before = key.size();
+  const std::uint8_t mine = comm_.rank() == 0;
+  for (std::size_t i = before; i < local_particles; ++i) {
+    key.push_back(particles_ + (i - before));
+    owned.push_back(mine);
+  }
+  particles_ += local_particles - before;
+}
+
+void Domain::on_removed(std::span<const std::uint32_t> indices) {
+  std::vector<char> mine;
+  for (const std::uint32_t i : indices)
+    if (owned[i]) put(mine, key[i]);
+  const std::vector<char> all = comm_.all_gather(mine);
+  std::vector<std::uint64_t> gone;
+  gone.reserve(all.size() / sizeof(std::uint64_t));
+  for (ByteReader in(all); !in.done();) gone.push_back(in.get<std::uint64_t>());
+  std::sort(gone.begin(), gone.end());
+  // The survivors in their order; each key drops by the number of deleted keys below it.
+  std::size_t kept = 0;
+  for (std::size_t i = 0, k = 0; i < key.size(); ++i) {
+    if (k < indices.size() && indices[k] == i) {
+      ++k;
+      continue;
+    }
+    const auto below = std::lower_bound(gone.begin(), gone.end(), key[i]) - gone.begin();
+    key[kept] = key[i] - static_cast<std::uint64_t>(below);
+    owned[kept] = owned[i];
+    ++kept;
+  }
+  key.resize(kept);
+  owned.resize(kept);
+  particles_ -= gone.size();
+}
+
 }  // namespace chutewear

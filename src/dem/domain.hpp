@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -38,7 +39,8 @@ class Domain {
   /// every neighbour-list partner is local. `sort_every` is the serial run's
   /// SolverSettings::sort_every (the decomposed solver sorts by the global Morton order at the
   /// same rebuilds), `particles` the global sphere count (fixed). Rank 0 starts owning every
-  /// sphere, keys 0, 1, … in storage order; the first rebuild hands them out.
+  /// sphere, keys 0, 1, … in storage order; the first rebuild hands them out. The count follows
+  /// the factories and outflows (on_appended, on_removed).
   Domain(RankComm& comm, DomainGrid grid, double halo, std::uint32_t sort_every,
          std::size_t local_particles, std::uint64_t particles);
 
@@ -77,6 +79,20 @@ class Domain {
   /// A resumed run's load: this rank's owned sphere-steps up to `step` (its checkpoint's),
   /// and the spheres it owns now (call once they are laid out).
   void resume_load(std::uint64_t owned_sphere_steps, std::uint64_t step);
+
+  /// The owned spheres of all ranks that `pick` (a local index) takes, in key order, on every
+  /// rank; collective.
+  std::vector<SphereState> all_owned(const Particles& p,
+                                     const std::function<bool(std::size_t)>& pick);
+  /// Call once the local arrays have grown to `local_particles` by appending spheres that every
+  /// rank appended alike (a factory's insertions): they take the next keys in their order, as
+  /// the serial run appends them; rank 0 owns them until the rebuild that follows hands them out,
+  /// the other ranks drop their copies there.
+  void on_appended(std::size_t local_particles);
+  /// Call before the local spheres at `indices` (ascending: every local copy, owned or ghost, of
+  /// the spheres deleted on all ranks) are deleted: the keys of the others close up as the
+  /// serial storage does. Collective.
+  void on_removed(std::span<const std::uint32_t> indices);
 
  private:
   RankComm& comm_;

@@ -205,6 +205,7 @@ void Solver::on_particles_added() {
   Particles& p = world_.particles;
   const std::size_t n_old = list_.particle_count(), n = p.size();
   if (n == n_old) return;
+  if (domain_) domain_->on_appended(n);
   std::vector<std::int64_t> same(n_old);
   for (std::size_t i = 0; i < n_old; ++i) same[i] = static_cast<std::int64_t>(i);
   renumber_wall_state(same, n);
@@ -224,7 +225,10 @@ void Solver::on_particles_added() {
 }
 
 void Solver::remove_particles(std::span<const std::uint32_t> indices) {
-  if (indices.empty()) return;
+  if (domain_)
+    domain_->on_removed(indices);  // every rank calls it, some perhaps with no index
+  else if (indices.empty())
+    return;
   Particles& p = world_.particles;
   const std::size_t n_old = p.size();
   std::vector<std::int64_t> new_index(n_old);

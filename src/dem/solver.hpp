@@ -106,11 +106,12 @@ class Solver {
   void step();
   /// Call after appending particles to the world (between steps): gives them contact state
   /// and rebuilds the lists. They must not overlap anything (a factory guarantees it); their
-  /// first force is their weight.
+  /// first force is their weight. Decomposed: every rank appends the same ones and calls it.
   void on_particles_added();
   /// Deletes the particles at the given storage indices (ascending; clumps whole, see
   /// whole_clumps) with their contact state and bodies; the contacts among the others keep
-  /// their history.
+  /// their history. Decomposed: every rank calls it when some sphere goes, with the indices of
+  /// its every copy (owned or ghost) of the deleted spheres, perhaps none.
   void remove_particles(std::span<const std::uint32_t> indices);
   /// Call after a mesh wall got a new deformation (MeshWall::set_deformation) between steps:
   /// re-lists the candidate triangles for the mesh as it is now (contacts keep their history).

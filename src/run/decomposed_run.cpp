@@ -12,6 +12,8 @@
 
 #include "core/error.hpp"
 #include "dem/domain.hpp"
+#include "dem/insertion_region.hpp"
+#include "dem/size_distribution.hpp"
 #include "dem/solver.hpp"
 #include "io/json_units.hpp"
 #include "io/output_folder.hpp"
@@ -22,29 +24,40 @@
 namespace chutewear {
 namespace {
 
-// The box of the spheres' centres at the start: the extent the grid cuts.
-void centre_box(const Particles& p, Vec3& lo, Vec3& hi) {
+// The extent the grid cuts: the box of the spheres' centres at the start and of the factories'
+// regions.
+void centre_box(const Case& c, Vec3& lo, Vec3& hi) {
   constexpr double big = std::numeric_limits<double>::max();
   lo = {big, big, big};
   hi = -lo;
-  for (const Vec3& x : p.x)
+  const auto take = [&](const Vec3& x) {
     for (int d = 0; d < 3; ++d) {
       lo[d] = std::min(lo[d], x[d]);
       hi[d] = std::max(hi[d], x[d]);
     }
+  };
+  for (const Vec3& x : c.world.particles.x) take(x);
+  for (const FactorySpec& f : c.factories) {
+    const Box b = region_bounds(f.region);
+    take(b.min);
+    take(b.max);
+  }
 }
 
 // Every partner of an owned sphere in the neighbour list is local: the halo holds the largest
-// diameter plus the largest skin.
+// diameter (of the spheres at the start and of those the factories insert) plus the largest
+// skin.
 double halo_of(const Case& c) {
   double r_max = 0.0;
   for (const double r : c.world.particles.radius) r_max = std::max(r_max, r);
+  for (const FactorySpec& f : c.factories)
+    r_max = std::max(r_max, SizeSampler(f.sizes, f.density, f.name).max_radius());
   return 2.0 * r_max + std::max(c.skin, c.max_skin);
 }
 
 DomainGrid grid_of(const Case& c, const int dims[3]) {
   Vec3 lo, hi;
-  centre_box(c.world.particles, lo, hi);
+  centre_box(c, lo, hi);
   return make_domain_grid(lo, hi, {dims[0], dims[1], dims[2]});
 }
 
@@ -61,6 +74,17 @@ nlohmann::json load_summary(const std::vector<std::uint64_t>& owned_sphere_steps
           {"imbalance", mean > 0.0 ? nlohmann::json(largest / mean) : nlohmann::json(nullptr)}};
 }
 
+// The spheres a run will hold at most, when the case says: those at the start and the
+// factories' counts; none when a factory inserts by mass rate alone.
+std::optional<std::size_t> spheres_to_hold(const Case& c) {
+  std::size_t n = c.world.particles.size();
+  for (const FactorySpec& f : c.factories) {
+    if (!f.count || f.mass_rate) return std::nullopt;
+    n += *f.count;
+  }
+  return n;
+}
+
 }  // namespace
 
 void check_decomposable(const Case& c, int ranks, const int dims[3]) {
@@ -69,20 +93,18 @@ void check_decomposable(const Case& c, int ranks, const int dims[3]) {
     throw InputError(c.file + ": " + key + ": " + what + " not yet supported" + why);
   };
   if (!c.world.clump_templates.empty() || c.world.bodies.size() > 0) refuse("clumps", "clumps are");
-  if (!c.factories.empty()) refuse("factories", "factories are");
-  if (!c.outflows.empty()) refuse("outflows", "outflows are");
   if (c.chute) refuse("chute", "the coupled chute is");
   if (!c.outputs.trace_ids.empty()) refuse("outputs.trace", "traced particles are");
-  const std::size_t n = c.world.particles.size();
-  if (n < kMinSpheresPerRank * static_cast<std::size_t>(ranks)) {
+  const std::optional<std::size_t> n = spheres_to_hold(c);
+  if (n && *n < kMinSpheresPerRank * static_cast<std::size_t>(ranks)) {
     std::ostringstream msg;
-    msg << c.file << ": particles: " << n << " spheres over " << ranks << " MPI ranks is fewer "
+    msg << c.file << ": particles: " << *n << " spheres over " << ranks << " MPI ranks is fewer "
         << "than " << kMinSpheresPerRank << " per rank; use at most "
-        << std::max<std::size_t>(1, n / kMinSpheresPerRank) << " rank(s)";
+        << std::max<std::size_t>(1, *n / kMinSpheresPerRank) << " rank(s)";
     throw InputError(msg.str());
   }
   Vec3 lo, hi;
-  centre_box(c.world.particles, lo, hi);
+  centre_box(c, lo, hi);
   const DomainGrid grid = grid_of(c, dims);
   const double halo = halo_of(c);
   static const char* const axis_name[3] = {"x", "y", "z"};
@@ -134,7 +156,8 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
   const bool same_ranks =
       resumed && resumed->manifest.ranks == static_cast<std::uint32_t>(comm.size());
   Domain domain(comm, same_ranks ? resumed->manifest.grid : grid_of(c, dims), halo_of(c),
-                SolverSettings{}.sort_every, root && !resumed ? particles : 0, particles);
+                SolverSettings{}.sort_every, root && !resumed ? particles : 0,
+                resumed ? resumed->manifest.particles : particles);
   World gathered;  // on rank 0: every sphere in the serial order, for the outputs
   std::optional<RunOutputs> out;
   if (root) {
@@ -144,12 +167,16 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
     else
       out.emplace(options.out_dir, c);
   }
-  if (!root || resumed) c.world.particles = Particles{};
+  if (!root || resumed) {
+    const std::uint64_t next_id = c.world.particles.next_id;  // factories number on alike
+    c.world.particles = Particles{};
+    c.world.particles.next_id = next_id;
+  }
   // The decomposition sorts by the global order at the serial run's rebuilds, not the solver.
   SolverSettings settings{dt, c.skin, c.max_skin};
   settings.sort_every = 0;
   std::optional<Solver> solver_storage;
-  ParticleSources sources(c);  // none: their totals stay zero
+  ParticleSources sources(c);
   std::uint64_t frames_written = 1, rows_written = 1, sequence = 0;
   if (resumed) {
     const Checkpoint& shared = resumed->manifest.shared;
@@ -169,6 +196,8 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
     resumed->records.clear();
   } else {
     solver_storage.emplace(c.world, settings, &domain);
+    // The initial forces of the ghosts are their owners' (the owner has all their partners).
+    domain.exchange_ghosts(c.world.particles);
   }
   Solver& solver = *solver_storage;
   const std::uint64_t first_step = solver.step_count();
@@ -204,6 +233,7 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
   auto last_report = start, last_checkpoint = start;
   const auto wall_interval = std::chrono::duration<double>(options.checkpoint_wall_seconds);
   bool interrupted = false;
+  double particle_steps = 0.0;  // Σ particles over the steps run (the count may change)
   while (solver.step_count() < total_steps) {
     // One reduction: a stop asked on some rank, and rank 0's wall clock asking for a checkpoint.
     std::uint64_t flags[2] = {options.stop && options.stop->load() ? 1u : 0u,
@@ -213,6 +243,8 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
       interrupted = true;
       break;
     }
+    if (!sources.empty()) sources.apply(solver, c.world, diag, {}, &domain);
+    particle_steps += static_cast<double>(domain.global_particles());
     solver.step();
     domain.exchange_ghosts(c.world.particles);
     if (due(solver.time(), c.outputs.timeseries_interval, rows_written)) {
@@ -261,8 +293,6 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
   out->flush();
   if (options.on_progress)
     options.on_progress({solver.step_count(), total_steps, solver.time(), c.end_time, wall});
-  const double particle_steps =
-      static_cast<double>(particles) * static_cast<double>(solver.step_count() - first_step);
   nlohmann::json summary = {
       {"status", interrupted ? "interrupted" : "completed"},
       {"stopped", interrupted ? "interrupted" : "end_time"},

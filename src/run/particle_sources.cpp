@@ -35,17 +35,52 @@ bool ParticleSources::overlaps_walls(const World& world, double time, const Vec3
   return false;
 }
 
+namespace {
+
+bool within(const Box& b, const Vec3& x, double margin) {
+  for (int d = 0; d < 3; ++d)
+    if (x[d] < b.min[d] - margin || x[d] > b.max[d] + margin) return false;
+  return true;
+}
+
+}  // namespace
+
 bool ParticleSources::apply(Solver& solver, World& world, Diagnostics& diag,
-                            const StopTest& stop_requested) {
+                            const StopTest& stop_requested, Domain* domain) {
   const double t = solver.time();
   Particles& p = world.particles;
+  const std::size_t n_start = p.size();
   bool added = false;
+  std::vector<Vec3> near_x;
+  std::vector<double> near_r;
   for (std::size_t f = 0; f < factories_.size(); ++f) {
     ParticleFactory& factory = factories_[f];
     if (!factory.is_due(t)) continue;
+    std::span<const Vec3> existing_x = p.x;
+    std::span<const double> existing_r = p.radius;
+    if (domain) {
+      // The spheres the factory looks at (centre within r_i + r_new + clearance of its region;
+      // the halo bounds r_i), gathered from their owners, and this call's newcomers, which
+      // every rank holds alike: the same set on every rank and the same as the serial run's.
+      const Box bounds = region_bounds(factory.spec().region);
+      const double margin =
+          domain->halo() + factory.sizes().max_radius() + factory.spec().clearance;
+      near_x.clear();
+      near_r.clear();
+      for (const SphereState& s : domain->all_owned(
+               p, [&](std::size_t i) { return i < n_start && within(bounds, p.x[i], margin); })) {
+        near_x.push_back(s.x);
+        near_r.push_back(s.radius);
+      }
+      near_x.insert(near_x.end(), p.x.begin() + static_cast<std::ptrdiff_t>(n_start), p.x.end());
+      near_r.insert(near_r.end(), p.radius.begin() + static_cast<std::ptrdiff_t>(n_start),
+                    p.radius.end());
+      existing_x = near_x;
+      existing_r = near_r;
+    }
     const InsertionBatch batch = factory.insert(
-        t, p.x, p.radius, [&](const Vec3& c, double r) { return overlaps_walls(world, t, c, r); },
-        stop_requested);
+        t, existing_x, existing_r,
+        [&](const Vec3& c, double r) { return overlaps_walls(world, t, c, r); }, stop_requested);
     if (batch.cancelled) {
       if (added) solver.on_particles_added();  // the earlier factories' particles
       return false;
@@ -73,12 +108,55 @@ bool ParticleSources::apply(Solver& solver, World& world, Diagnostics& diag,
                                    0.5 * solver.settings().dt)
     return true;
   ++state_.next_outflow_check;
+  remove_outflows(solver, world, domain);
+  return true;
+}
+
+void ParticleSources::remove_outflows(Solver& solver, World& world, Domain* domain) {
+  Particles& p = world.particles;
+  if (domain) {
+    // The spheres some region takes, gathered from their owners in key order (the serial
+    // storage order): the regions count and sum them as the serial run does, on every rank.
+    const std::vector<SphereState> taken = domain->all_owned(p, [&](std::size_t i) {
+      return std::any_of(outflows_.begin(), outflows_.end(),
+                         [&](const OutflowRegion& o) { return o.takes(p.x[i]); });
+    });
+    std::vector<Vec3> x;
+    std::vector<double> mass;
+    for (const SphereState& s : taken) {
+      x.push_back(s.x);
+      mass.push_back(s.mass);
+    }
+    std::vector<std::uint32_t> doomed;
+    for (OutflowRegion& o : outflows_) {
+      const OutflowBatch b = o.collect(x, mass);
+      doomed.insert(doomed.end(), b.indices.begin(), b.indices.end());
+    }
+    if (doomed.empty()) return;
+    std::sort(doomed.begin(), doomed.end());
+    doomed.erase(std::unique(doomed.begin(), doomed.end()), doomed.end());
+    std::vector<std::uint64_t> keys;
+    for (const std::uint32_t d : doomed) {
+      state_.removed_mass += taken[d].mass;
+      ++state_.removed_count;
+      keys.push_back(taken[d].key);
+    }
+    // Every local copy of them, owned or ghost (both lists ascend).
+    std::vector<std::uint32_t> local;
+    for (std::size_t i = 0, k = 0; i < domain->key.size() && k < keys.size(); ++i) {
+      while (k < keys.size() && keys[k] < domain->key[i]) ++k;
+      if (k < keys.size() && keys[k] == domain->key[i])
+        local.push_back(static_cast<std::uint32_t>(i));
+    }
+    solver.remove_particles(local);
+    return;
+  }
   std::vector<std::uint32_t> doomed;
   for (OutflowRegion& o : outflows_) {
     const OutflowBatch b = o.collect(p.x, p.mass);
     doomed.insert(doomed.end(), b.indices.begin(), b.indices.end());
   }
-  if (doomed.empty()) return true;
+  if (doomed.empty()) return;
   // A particle inside two regions is counted by both regions' totals but deleted once; a clump
   // leaves whole when one of its sub-spheres does.
   std::sort(doomed.begin(), doomed.end());
@@ -95,7 +173,6 @@ bool ParticleSources::apply(Solver& solver, World& world, Diagnostics& diag,
     }
   }
   solver.remove_particles(doomed);
-  return true;
 }
 
 const SourcesState& ParticleSources::state() {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/diagnostics.hpp"
+#include "dem/domain.hpp"
 #include "dem/factory.hpp"
 #include "dem/outflow.hpp"
 #include "dem/solver.hpp"
@@ -28,7 +29,10 @@ class ParticleSources {
   /// false when `stop_requested` turned true during an insertion event: that factory is as it
   /// was, but earlier factories of this call may have added particles, so the state is part-way
   /// through a step and must not be checkpointed (the run resumes from its last checkpoint).
-  bool apply(Solver& solver, World& world, Diagnostics& diag, const StopTest& stop_requested = {});
+  /// With a `domain` (a decomposed run, docs/mpi.md; every rank calls it alike, without a stop
+  /// test): every rank runs every event on the same spheres, gathered, and so decides alike.
+  bool apply(Solver& solver, World& world, Diagnostics& diag, const StopTest& stop_requested = {},
+             Domain* domain = nullptr);
 
   /// The state to checkpoint (with the factories' and outflows' current states).
   const SourcesState& state();
@@ -41,6 +45,7 @@ class ParticleSources {
 
  private:
   bool overlaps_walls(const World& world, double time, const Vec3& c, double r) const;
+  void remove_outflows(Solver& solver, World& world, Domain* domain);
   std::vector<ParticleFactory> factories_;
   std::vector<OutflowRegion> outflows_;
   std::vector<char> clumps_;  // per factory: inserts clumps

@@ -19,6 +19,7 @@ from cli_support import BIN, HERE, interrupt, pvd_files, run
 
 MPIEXEC = os.environ.get("CHUTEWEAR_MPIEXEC", "mpirun")
 POUR = os.path.join(HERE, "cases", "mpi_pour.yaml")
+FEED = os.path.join(HERE, "cases", "mpi_feed.yaml")
 # Open MPI refuses root without these (CI runs as root) and more ranks than cores without
 # oversubscription (CI has 2 cores); a rank waiting for a message yields its core rather than
 # polling, since ctest runs other tests beside this one.
@@ -34,6 +35,32 @@ def mpirun(ranks, *args, timeout=600):
 def read(path):
     with open(path, "rb") as f:
         return f.read()
+
+
+def check_bitwise(test, serial_out, out, n, series, frames):
+    """The run in `out` over n ranks is the serial run in `serial_out`: the summary's figures,
+    timeseries.csv and each of `series` (`frames` frames) byte for byte."""
+    summary = json.loads(read(os.path.join(out, "summary.json")))
+    serial = json.loads(read(os.path.join(serial_out, "summary.json")))
+    # It was decomposed: n boxes, one per rank (a serial run, n = 1, says nothing of ranks).
+    if n > 1:
+        test.assertEqual(summary["mpi_ranks"], n)
+        grid = summary["mpi_grid"]
+        test.assertEqual(grid[0] * grid[1] * grid[2], n)
+    for key in ("status", "steps", "simulated_time", "neighbor_rebuilds", "particles",
+                "meshes", "time_step", "mass_balance", "warnings"):
+        test.assertEqual(summary[key], serial[key], key)
+    test.assertEqual(read(os.path.join(out, "timeseries.csv")),
+                     read(os.path.join(serial_out, "timeseries.csv")))
+    # Every frame byte for byte: positions, velocities, spins (float64, listed by id) and
+    # each triangle's wear, energies and pressures.
+    for name in series:
+        listed = pvd_files(os.path.join(serial_out, name))
+        test.assertEqual(len(listed), frames)
+        for _, path in listed:
+            other = os.path.join(out, os.path.basename(path))
+            test.assertEqual(read(other), read(path), other)
+        test.assertEqual(read(os.path.join(out, name)), read(os.path.join(serial_out, name)))
 
 
 def start_mpirun(ranks, *args):
@@ -107,28 +134,8 @@ class DecomposedRunIsTheSerialRun(unittest.TestCase):
         if out is None:
             out, r = self.ranks[n]
             self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
-        summary = json.loads(read(os.path.join(out, "summary.json")))
-        serial = json.loads(read(os.path.join(self.serial, "summary.json")))
-        # It was decomposed: n boxes, one per rank (a serial run, n = 1, says nothing of ranks).
-        if n > 1:
-            self.assertEqual(summary["mpi_ranks"], n)
-            grid = summary["mpi_grid"]
-            self.assertEqual(grid[0] * grid[1] * grid[2], n)
-        for key in ("status", "steps", "simulated_time", "neighbor_rebuilds", "particles",
-                    "meshes", "time_step"):
-            self.assertEqual(summary[key], serial[key], key)
-        self.assertEqual(read(os.path.join(out, "timeseries.csv")),
-                         read(os.path.join(self.serial, "timeseries.csv")))
-        # Every frame byte for byte: positions, velocities, spins (float64, listed by id) and
-        # each triangle's wear, energies and pressures.
-        for series in ("particles.pvd", "mesh_plate.pvd"):
-            frames = pvd_files(os.path.join(self.serial, series))
-            self.assertEqual(len(frames), 13)  # t = 0, 0.01, …, 0.12
-            for _, path in frames:
-                other = os.path.join(out, os.path.basename(path))
-                self.assertEqual(read(other), read(path), other)
-        self.assertEqual(read(os.path.join(out, "particles.pvd")),
-                         read(os.path.join(self.serial, "particles.pvd")))
+        check_bitwise(self, self.serial, out, n, ("particles.pvd", "mesh_plate.pvd"),
+                      13)  # t = 0, 0.01, …, 0.12
 
     def test_two_ranks_are_bitwise_the_serial_run(self):
         self.check_same_as_serial(2)
@@ -242,6 +249,67 @@ class DecomposedRunIsTheSerialRun(unittest.TestCase):
         self.assertGreater(int(last[header.index("particles")]), 1024)
 
 
+class DecomposedSourcesAreTheSerialRun(unittest.TestCase):
+    """900 beads over a wearing STL plate, a factory feeding beads of mixed sizes from above
+    (new spheres with the serial run's ids and order keys, inserted on every rank alike) and an
+    outflow below (spheres deleted on their owner and their ghosts' ranks, the removed mass
+    summed in key order); the count passes kMinSorted while they come and go."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.serial = os.path.join(cls.tmp.name, "serial")
+        cls.serial_run = run("run", FEED, "--out", cls.serial, "--threads", "1", "--quiet",
+                             timeout=600)
+        cls.ranks = {}
+        for n in (2, 4):
+            out = os.path.join(cls.tmp.name, f"np{n}")
+            cls.ranks[n] = (out, mpirun(n, "run", FEED, "--out", out, "--threads", "1",
+                                        "--quiet"))
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def check_same_as_serial(self, n):
+        self.assertEqual(self.serial_run.returncode, 0, self.serial_run.stderr)
+        out, r = self.ranks[n]
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        check_bitwise(self, self.serial, out, n, ("particles.pvd", "mesh_plate.pvd"),
+                      11)  # t = 0, 0.02, …, 0.2
+
+    def test_two_ranks_are_bitwise_the_serial_run(self):
+        self.check_same_as_serial(2)
+
+    def test_four_ranks_oversubscribed_are_bitwise_the_serial_run(self):
+        self.check_same_as_serial(4)
+
+    def test_ctrl_c_on_two_ranks_then_resume_on_three(self):
+        # The factory's and the outflow's state, the sphere count and the next id come back
+        # from the checkpoint; the keys continue on the new grid.
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "parts")
+            p = start_mpirun(2, "run", FEED, "--out", out, "--threads", "1", "--quiet")
+            wait_for(self, p, os.path.join(out, "particles_00005.vtp"))
+            p.send_signal(signal.SIGINT)
+            _, err = p.communicate(timeout=60)
+            self.assertNotEqual(p.returncode, 0, err)
+            r = mpirun(3, "run", FEED, "--out", out, "--threads", "1", "--quiet", "--resume")
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+            self.assertGreater(json.loads(read(os.path.join(out, "summary.json")))
+                               ["resumed_from_step"], 0)
+            check_bitwise(self, self.serial, out, 3, ("particles.pvd", "mesh_plate.pvd"), 11)
+
+    def test_spheres_came_and_went(self):
+        balance = json.loads(read(os.path.join(self.serial, "summary.json")))["mass_balance"]
+        self.assertGreater(balance["fed_particles"], 100)
+        self.assertGreater(balance["removed_particles"], 100)
+        with open(os.path.join(self.serial, "timeseries.csv")) as f:
+            rows = [r.split(",") for r in f.read().splitlines()]
+        counts = [int(r[rows[0].index("particles")]) for r in rows[1:]]
+        self.assertGreater(max(counts), 1024)
+
+
 class DecomposedRunRefuses(unittest.TestCase):
     """Bad or unsupported input: exit 2 from every rank, the reason once (rank 0) naming the
     case file and the key, no output folder, no hang (the checks depend on the case only)."""
@@ -260,10 +328,6 @@ class DecomposedRunRefuses(unittest.TestCase):
 
     def test_clumps(self):
         self.refused(2, os.path.join(HERE, "cases", "clumps.yaml"), "clumps:",
-                     "not yet supported with more than one MPI rank")
-
-    def test_factories(self):
-        self.refused(2, os.path.join(HERE, "cases", "pour.yaml"), "factories:",
                      "not yet supported with more than one MPI rank")
 
     def test_traced_particles(self):
