@@ -37,6 +37,19 @@ def read(path):
         return f.read()
 
 
+def run_serial_and_decomposed(cls, case):
+    """Runs `case` serially (cls.serial, cls.serial_run) and over 2 and 4 ranks (cls.ranks[n]:
+    folder and result) in the class's temporary folder cls.tmp."""
+    cls.tmp = tempfile.TemporaryDirectory()
+    cls.serial = os.path.join(cls.tmp.name, "serial")
+    cls.serial_run = run("run", case, "--out", cls.serial, "--threads", "1", "--quiet",
+                         timeout=600)
+    cls.ranks = {}
+    for n in (2, 4):
+        out = os.path.join(cls.tmp.name, f"np{n}")
+        cls.ranks[n] = (out, mpirun(n, "run", case, "--out", out, "--threads", "1", "--quiet"))
+
+
 def check_bitwise(test, serial_out, out, n, series, frames):
     """The run in `out` over n ranks is the serial run in `serial_out`: the summary's figures,
     timeseries.csv and each of `series` (`frames` frames) byte for byte."""
@@ -115,15 +128,7 @@ class DecomposedRunIsTheSerialRun(unittest.TestCase):
 
     @classmethod
     def setUpClass(cls):
-        cls.tmp = tempfile.TemporaryDirectory()
-        cls.serial = os.path.join(cls.tmp.name, "serial")
-        cls.serial_run = run("run", POUR, "--out", cls.serial, "--threads", "1", "--quiet",
-                             timeout=600)
-        cls.ranks = {}
-        for n in (2, 4):
-            out = os.path.join(cls.tmp.name, f"np{n}")
-            cls.ranks[n] = (out, mpirun(n, "run", POUR, "--out", out, "--threads", "1",
-                                        "--quiet"))
+        run_serial_and_decomposed(cls, POUR)
 
     @classmethod
     def tearDownClass(cls):
@@ -257,15 +262,7 @@ class DecomposedSourcesAreTheSerialRun(unittest.TestCase):
 
     @classmethod
     def setUpClass(cls):
-        cls.tmp = tempfile.TemporaryDirectory()
-        cls.serial = os.path.join(cls.tmp.name, "serial")
-        cls.serial_run = run("run", FEED, "--out", cls.serial, "--threads", "1", "--quiet",
-                             timeout=600)
-        cls.ranks = {}
-        for n in (2, 4):
-            out = os.path.join(cls.tmp.name, f"np{n}")
-            cls.ranks[n] = (out, mpirun(n, "run", FEED, "--out", out, "--threads", "1",
-                                        "--quiet"))
+        run_serial_and_decomposed(cls, FEED)
 
     @classmethod
     def tearDownClass(cls):
