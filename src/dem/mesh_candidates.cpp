@@ -118,61 +118,94 @@ MeshCandidateFinder::~MeshCandidateFinder() = default;
 MeshCandidateFinder::MeshCandidateFinder(MeshCandidateFinder&&) noexcept = default;
 MeshCandidateFinder& MeshCandidateFinder::operator=(MeshCandidateFinder&&) noexcept = default;
 
-void MeshCandidateFinder::build(const std::vector<MeshWall>& meshes, double time,
-                                const std::vector<Vec3>& x, const std::vector<double>& radius,
-                                double skin, MeshCandidates& out) {
-  const std::size_t n = x.size();
-  out.row_start.assign(n + 1, 0);
-  out.ref.clear();
-  if (meshes.empty() || n == 0) return;
+namespace {
+// Particles are taken in chunks, dynamically (those near a mesh cost far more than those away
+// from it); each chunk lists its rows in particle order, so placing the chunks in order gives
+// the rows in particle order, whatever the thread count.
+constexpr std::size_t kChunk = 128;
+}  // namespace
+
+void MeshCandidateFinder::prepare(const std::vector<MeshWall>& meshes, double time,
+                                  const std::vector<double>& radius, double skin) {
+  poses_.clear();
+  if (meshes.empty() || radius.empty()) return;
   const double r_max = *std::max_element(radius.begin(), radius.end());
   const double grid_reach = r_max + skin;
   grids_.resize(meshes.size());
-  std::vector<MeshPose> poses;
   for (std::size_t m = 0; m < meshes.size(); ++m) {
     const TriangleMesh& mesh = meshes[m].mesh();
     std::unique_ptr<Grid>& g = grids_[m];
     if (!g || g->mesh != &mesh || g->revision != mesh.revision() || g->reach != grid_reach)
       g = std::make_unique<Grid>(
           Grid{&mesh, mesh.revision(), grid_reach, TriangleGrid(mesh, grid_reach)});
-    poses.push_back(meshes[m].pose(time));
+    poses_.push_back(meshes[m].pose(time));
   }
-  // Particles are taken in chunks, dynamically (those near a mesh cost far more than those
-  // away from it); each chunk lists its rows in particle order, so concatenating the chunks in
-  // order gives the rows in particle order, whatever the thread count.
-  constexpr std::size_t kChunk = 128;
-  const std::size_t chunks = (n + kChunk - 1) / kChunk;
-  std::vector<std::vector<MeshTriangleRef>> chunk_refs(chunks);
-  const std::ptrdiff_t n_chunks = static_cast<std::ptrdiff_t>(chunks);
-#pragma omp parallel if (n > static_cast <std::size_t>(kMinParallel))
-  {
-    std::vector<std::uint32_t> found;
+  chunk_refs_.resize((radius.size() + kChunk - 1) / kChunk);
+  row_count_.resize(radius.size());
+}
+
+void MeshCandidateFinder::build_in_region(
+    const std::vector<MeshWall>& meshes, const std::vector<Vec3>& x,
+    const std::vector<double>& radius, double skin, MeshCandidates& out,
+    const std::function<void(std::size_t)>& allocate,
+    const std::function<void(std::size_t, std::uint32_t, std::uint32_t)>& row_done) {
+  const std::size_t n = x.size();
+  const bool empty = meshes.empty() || n == 0;
+  const std::ptrdiff_t n_chunks = empty ? 0 : static_cast<std::ptrdiff_t>(chunk_refs_.size());
+  std::vector<std::uint32_t> found;
 #pragma omp for schedule(dynamic, 1)
-    for (std::ptrdiff_t c = 0; c < n_chunks; ++c) {
-      std::vector<MeshTriangleRef>& mine = chunk_refs[c];
-      const std::size_t first = static_cast<std::size_t>(c) * kChunk;
-      for (std::size_t i = first; i < std::min(n, first + kChunk); ++i) {
-        const double reach = radius[i] + skin;
-        std::uint32_t count = 0;
-        for (std::size_t m = 0; m < meshes.size(); ++m) {
-          const Vec3 xb = poses[m].to_body(x[i]);
-          found.clear();
-          grids_[m]->grid.gather(xb, reach, found);
-          std::sort(found.begin(), found.end());
-          found.erase(std::unique(found.begin(), found.end()), found.end());
-          for (std::uint32_t t : found)
-            if (near(meshes[m].mesh(), t, xb, reach)) {
-              mine.push_back({static_cast<std::uint32_t>(m), t});
-              ++count;
-            }
-        }
-        out.row_start[i + 1] = count;
+  for (std::ptrdiff_t c = 0; c < n_chunks; ++c) {
+    std::vector<MeshTriangleRef>& mine = chunk_refs_[c];
+    mine.clear();
+    const std::size_t first = static_cast<std::size_t>(c) * kChunk;
+    for (std::size_t i = first; i < std::min(n, first + kChunk); ++i) {
+      const double reach = radius[i] + skin;
+      const std::size_t before = mine.size();
+      for (std::size_t m = 0; m < meshes.size(); ++m) {
+        const Vec3 xb = poses_[m].to_body(x[i]);
+        found.clear();
+        grids_[m]->grid.gather(xb, reach, found);
+        std::sort(found.begin(), found.end());
+        found.erase(std::unique(found.begin(), found.end()), found.end());
+        for (std::uint32_t t : found)
+          if (near(meshes[m].mesh(), t, xb, reach))
+            mine.push_back({static_cast<std::uint32_t>(m), t});
       }
+      row_count_[i] = static_cast<std::uint32_t>(mine.size() - before);
     }
   }
-  for (std::size_t i = 0; i < n; ++i) out.row_start[i + 1] += out.row_start[i];
-  out.ref.reserve(out.row_start[n]);
-  for (const auto& c : chunk_refs) out.ref.insert(out.ref.end(), c.begin(), c.end());
+#pragma omp single
+  {
+    chunk_start_.assign(static_cast<std::size_t>(n_chunks) + 1, 0);
+    for (std::ptrdiff_t c = 0; c < n_chunks; ++c)
+      chunk_start_[c + 1] = chunk_start_[c] + static_cast<std::uint32_t>(chunk_refs_[c].size());
+    out.row_start.assign(n + 1, 0);
+    out.ref.resize(chunk_start_.back());
+    allocate(out.ref.size());
+  }
+#pragma omp for schedule(static) nowait
+  for (std::ptrdiff_t c = 0; c < n_chunks; ++c) {
+    const std::vector<MeshTriangleRef>& mine = chunk_refs_[c];
+    std::copy(mine.begin(), mine.end(), out.ref.begin() + chunk_start_[c]);
+    const std::size_t first = static_cast<std::size_t>(c) * kChunk;
+    std::uint32_t end = chunk_start_[c];
+    for (std::size_t i = first; i < std::min(n, first + kChunk); ++i) {
+      const std::uint32_t begin = end;
+      end += row_count_[i];
+      out.row_start[i + 1] = end;
+      row_done(i, begin, end);
+    }
+  }
+}
+
+void MeshCandidateFinder::build(const std::vector<MeshWall>& meshes, double time,
+                                const std::vector<Vec3>& x, const std::vector<double>& radius,
+                                double skin, MeshCandidates& out) {
+  prepare(meshes, time, radius, skin);
+#pragma omp parallel if (x.size() > static_cast <std::size_t>(kMinParallel))
+  build_in_region(
+      meshes, x, radius, skin, out, [](std::size_t) {},
+      [](std::size_t, std::uint32_t, std::uint32_t) {});
 }
 
 void build_mesh_candidates(const std::vector<MeshWall>& meshes, double time,

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -45,9 +46,29 @@ class MeshCandidateFinder {
   void build(const std::vector<MeshWall>& meshes, double time, const std::vector<Vec3>& x,
              const std::vector<double>& radius, double skin, MeshCandidates& out);
 
+  /// The same build in two parts, so that a caller can add its own work per row in the same
+  /// parallel region. `prepare` (outside a region) poses the meshes at `time` and updates
+  /// their grids; `build_in_region` is called by every thread of a region: it finds the
+  /// candidates, sizes `out` and calls `allocate(total)` on one thread, then writes the rows,
+  /// calling `row_done(i, begin, end)` on the thread that wrote row i = out.ref[begin, end). Its
+  /// last loop has no barrier: `out` is complete after the caller's next barrier or the end of the
+  /// region.
+  void prepare(const std::vector<MeshWall>& meshes, double time, const std::vector<double>& radius,
+               double skin);
+  void build_in_region(
+      const std::vector<MeshWall>& meshes, const std::vector<Vec3>& x,
+      const std::vector<double>& radius, double skin, MeshCandidates& out,
+      const std::function<void(std::size_t)>& allocate,
+      const std::function<void(std::size_t, std::uint32_t, std::uint32_t)>& row_done);
+
  private:
   struct Grid;
   std::vector<std::unique_ptr<Grid>> grids_;
+  std::vector<MeshPose> poses_;
+  // The candidates of each chunk of spheres and where the chunk starts in the result.
+  std::vector<std::vector<MeshTriangleRef>> chunk_refs_;
+  std::vector<std::uint32_t> chunk_start_;
+  std::vector<std::uint32_t> row_count_;  // candidates per sphere
 };
 
 /// One build with a fresh finder (a one-off query).

@@ -298,27 +298,32 @@ void Solver::rebuild_mesh_candidates(double time) {
   const Particles& p = world_.particles;
   MeshCandidates fresh;
   state_.mesh_skin = state_.skin;
-  mesh_finder_.build(world_.meshes, time, p.x, p.radius, state_.mesh_skin, fresh);
-  // Carry the state of candidates present in both lists over (a merge per sorted row).
+  mesh_finder_.prepare(world_.meshes, time, p.radius, state_.mesh_skin);
+  // Carry the state of candidates present in both lists over (a merge per sorted row), in the
+  // build's region: each row as soon as it is placed.
   ContactSprings springs;
-  springs.assign(fresh.size(), state_.mesh_springs.keeps_rolling);
-  std::vector<std::uint8_t> touching(fresh.size(), 0);
+  std::vector<std::uint8_t> touching;
   const MeshCandidates& old = state_.mesh_candidates;
-  if (!old.row_start.empty()) {
-    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
-#pragma omp parallel for schedule(static) if (n > kMinParallel)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-      std::uint32_t a = old.row_start[i];
-      const std::uint32_t a_end = old.row_start[i + 1];
-      for (std::uint32_t b = fresh.row_start[i]; b < fresh.row_start[i + 1]; ++b) {
-        while (a < a_end && old.ref[a] < fresh.ref[b]) ++a;
-        if (a < a_end && old.ref[a] == fresh.ref[b]) {
-          springs.set(b, state_.mesh_springs.get(a));
-          touching[b] = state_.mesh_touching[a];
-        }
+  const bool merge = !old.row_start.empty();
+  const auto allocate = [&](std::size_t size) {
+    springs.assign(size, state_.mesh_springs.keeps_rolling);
+    touching.assign(size, 0);
+  };
+  const auto merge_row = [&](std::size_t i, std::uint32_t begin, std::uint32_t end) {
+    if (!merge) return;
+    std::uint32_t a = old.row_start[i];
+    const std::uint32_t a_end = old.row_start[i + 1];
+    for (std::uint32_t b = begin; b < end; ++b) {
+      while (a < a_end && old.ref[a] < fresh.ref[b]) ++a;
+      if (a < a_end && old.ref[a] == fresh.ref[b]) {
+        springs.set(b, state_.mesh_springs.get(a));
+        touching[b] = state_.mesh_touching[a];
       }
     }
-  }
+  };
+#pragma omp parallel num_threads(threads_for(p.size()))
+  mesh_finder_.build_in_region(world_.meshes, p.x, p.radius, state_.mesh_skin, fresh, allocate,
+                               merge_row);
   state_.mesh_candidates = std::move(fresh);
   state_.mesh_springs = std::move(springs);
   state_.mesh_touching = std::move(touching);
