@@ -419,8 +419,7 @@ void Solver::end_force_evaluation(const ContactCounts& counts) {
   contact_blocks_.rebalance();
   gather_blocks_.rebalance();
   commit_blocks_.rebalance();
-  state_.counts = counts;
-  if (domain_) count_owned_contacts();
+  if (!domain_) state_.counts = counts;
 }
 
 // A step is one parallel region unless a list is rebuilt: each region's start and each barrier

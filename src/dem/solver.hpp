@@ -120,7 +120,14 @@ class Solver {
   double time() const { return state_.time; }
   std::uint64_t step_count() const { return state_.steps; }
   const SolverSettings& settings() const { return settings_; }
+  /// The contacts of the last force evaluation. Decomposed: as of the last
+  /// count_owned_contacts(), which a decomposed run calls before it writes them.
   const ContactCounts& contact_counts() const { return state_.counts; }
+  /// Decomposed runs: the contact counts over all ranks, each contact counted by the owner of
+  /// its sphere (of the pair's first sphere), into contact_counts(). Collective; a step leaves
+  /// them uncounted (one reduction and one pass over the pairs less per step), since only the
+  /// outputs and checkpoints read them.
+  void count_owned_contacts();
   std::uint64_t neighbor_rebuilds() const { return state_.rebuilds; }
   const SolverState& state() const { return state_; }
   const std::vector<Vec3>& neighbor_positions() const { return list_.x_at_build; }
@@ -148,9 +155,6 @@ class Solver {
   /// with partner keys) under the keys `key` of the local spheres.
   void put_record(std::vector<char>& out, std::size_t i,
                   const std::vector<std::uint64_t>& key) const;
-  /// The contact counts over all ranks, each contact counted by the owner of its sphere (of
-  /// the pair's first sphere).
-  void count_owned_contacts();
   /// commit_mesh_records over all ranks: the owners' contacts, each triangle's in key order.
   void commit_owned_records(double dt);
   /// Puts the world's spheres and bodies in Morton order (at the start of a rebuild, when due)

@@ -201,7 +201,9 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
   }
   Solver& solver = *solver_storage;
   const std::uint64_t first_step = solver.step_count();
+  // Every output goes through here: the spheres to rank 0, and the contact counts.
   const auto gather = [&]() -> const World& {
+    solver.count_owned_contacts();
     domain.gather_particles(c.world.particles, gathered.particles);
     return gathered;
   };
@@ -214,6 +216,7 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
               std::floor((solver.time() + 0.5 * dt) / c.outputs.checkpoint_interval));
   const PvdSeries::Frames no_frames;
   const auto checkpoint = [&] {
+    solver.count_owned_contacts();
     if (root) out->flush();
     write_decomposed_checkpoint(comm, options.out_dir, c, solver,
                                 {c.world.particles, sources.state(), frames_written, rows_written,
