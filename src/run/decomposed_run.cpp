@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "run/decomposed_run.hpp"
 
+#include <malloc.h>
 #include <omp.h>
 
 #include <algorithm>
@@ -122,6 +123,12 @@ void check_decomposable(const Case& c, int ranks, const int dims[3]) {
 nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& diag,
                               RankComm& comm) {
   omp_set_num_threads(options.threads);
+  // Each rebuild builds, sends and parses every owned sphere's record (tens of MB per rank at
+  // 10⁵ spheres). glibc serves blocks that large by mmap and unmaps them when freed, so every
+  // rebuild faulted all those pages in anew: keeping them in the heap made a 2-rank rebuild of
+  // the 200k settle ~4× faster (docs/performance.md, "The idle machine after this round").
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
   int dims[3];
   comm.grid_shape(dims);
   check_decomposable(c, comm.size(), dims);
