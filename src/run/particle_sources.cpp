@@ -112,6 +112,19 @@ bool ParticleSources::apply(Solver& solver, World& world, Diagnostics& diag,
   return true;
 }
 
+std::vector<std::uint32_t> ParticleSources::collect_outflows(std::span<const Vec3> x,
+                                                             std::span<const double> mass) {
+  std::vector<std::uint32_t> doomed;
+  for (OutflowRegion& o : outflows_) {
+    const OutflowBatch b = o.collect(x, mass);
+    doomed.insert(doomed.end(), b.indices.begin(), b.indices.end());
+  }
+  // A particle inside two regions is counted by both regions' totals but deleted once.
+  std::sort(doomed.begin(), doomed.end());
+  doomed.erase(std::unique(doomed.begin(), doomed.end()), doomed.end());
+  return doomed;
+}
+
 void ParticleSources::remove_outflows(Solver& solver, World& world, Domain* domain) {
   Particles& p = world.particles;
   if (domain) {
@@ -127,14 +140,8 @@ void ParticleSources::remove_outflows(Solver& solver, World& world, Domain* doma
       x.push_back(s.x);
       mass.push_back(s.mass);
     }
-    std::vector<std::uint32_t> doomed;
-    for (OutflowRegion& o : outflows_) {
-      const OutflowBatch b = o.collect(x, mass);
-      doomed.insert(doomed.end(), b.indices.begin(), b.indices.end());
-    }
+    const std::vector<std::uint32_t> doomed = collect_outflows(x, mass);
     if (doomed.empty()) return;
-    std::sort(doomed.begin(), doomed.end());
-    doomed.erase(std::unique(doomed.begin(), doomed.end()), doomed.end());
     std::vector<std::uint64_t> keys;
     for (const std::uint32_t d : doomed) {
       state_.removed_mass += taken[d].mass;
@@ -151,16 +158,9 @@ void ParticleSources::remove_outflows(Solver& solver, World& world, Domain* doma
     solver.remove_particles(local);
     return;
   }
-  std::vector<std::uint32_t> doomed;
-  for (OutflowRegion& o : outflows_) {
-    const OutflowBatch b = o.collect(p.x, p.mass);
-    doomed.insert(doomed.end(), b.indices.begin(), b.indices.end());
-  }
+  std::vector<std::uint32_t> doomed = collect_outflows(p.x, p.mass);
   if (doomed.empty()) return;
-  // A particle inside two regions is counted by both regions' totals but deleted once; a clump
-  // leaves whole when one of its sub-spheres does.
-  std::sort(doomed.begin(), doomed.end());
-  doomed.erase(std::unique(doomed.begin(), doomed.end()), doomed.end());
+  // A clump leaves whole when one of its sub-spheres does.
   doomed = whole_clumps(doomed, world.bodies, p);
   for (std::uint32_t i : doomed) {
     const std::uint32_t b = p.body[i];

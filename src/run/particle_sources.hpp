@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/diagnostics.hpp"
@@ -46,6 +47,10 @@ class ParticleSources {
  private:
   bool overlaps_walls(const World& world, double time, const Vec3& c, double r) const;
   void remove_outflows(Solver& solver, World& world, Domain* domain);
+  /// Every region's collect() over the spheres (x, mass): the indices they take, ascending,
+  /// each once; the regions' totals updated.
+  std::vector<std::uint32_t> collect_outflows(std::span<const Vec3> x,
+                                              std::span<const double> mass);
   std::vector<ParticleFactory> factories_;
   std::vector<OutflowRegion> outflows_;
   std::vector<char> clumps_;  // per factory: inserts clumps
