@@ -21,31 +21,106 @@ Domain::Domain(RankComm& comm, DomainGrid grid, double halo, std::uint32_t sort_
   key.resize(local_particles);
   for (std::size_t i = 0; i < local_particles; ++i) key[i] = i;
   owned.assign(local_particles, 1);
-  send.resize(static_cast<std::size_t>(comm.size()));
-  recv.resize(static_cast<std::size_t>(comm.size()));
+  for (auto* lists : {&send, &recv, &send_bodies, &recv_bodies})
+    lists->resize(static_cast<std::size_t>(comm.size()));
 }
 
-void Domain::exchange_ghosts(Particles& p) {
+int Domain::unit_ranks(std::span<const Vec3> x, std::vector<int>& holders) const {
+  const int owner = grid_.owner(x.front());
+  holders.clear();
+  for (const Vec3& s : x) {
+    for (const int r : grid_.ghost_ranks(s, halo_))
+      if (r != owner) holders.push_back(r);
+    if (const int r = grid_.owner(s); r != owner) holders.push_back(r);
+  }
+  std::sort(holders.begin(), holders.end());
+  holders.erase(std::unique(holders.begin(), holders.end()), holders.end());
+  return owner;
+}
+
+void Domain::exchange_ghosts(Particles& p, Bodies& b) {
   std::vector<std::vector<char>> to(send.size());
-  for (std::size_t d = 0; d < send.size(); ++d)
+  for (std::size_t d = 0; d < send.size(); ++d) {
     for (const std::uint32_t i : send[d])
       for (const Vec3& value : {p.x[i], p.v[i], p.omega[i], p.force[i], p.torque[i]})
         put(to[d], value);
+    for (const std::uint32_t k : send_bodies[d]) {
+      put(to[d], b.q[k]);
+      for (const Vec3& value :
+           {b.x[k], b.v[k], b.angular_momentum[k], b.omega[k], b.force[k], b.torque[k]})
+        put(to[d], value);
+    }
+  }
   const std::vector<std::vector<char>> from = comm_.exchange(to);
   for (std::size_t s = 0; s < recv.size(); ++s) {
     ByteReader in(from[s]);
     for (const std::uint32_t i : recv[s])
       for (Vec3* value : {&p.x[i], &p.v[i], &p.omega[i], &p.force[i], &p.torque[i]})
         *value = in.get<Vec3>();
+    for (const std::uint32_t k : recv_bodies[s]) {
+      b.q[k] = in.get<Quaternion>();
+      for (Vec3* value :
+           {&b.x[k], &b.v[k], &b.angular_momentum[k], &b.omega[k], &b.force[k], &b.torque[k]})
+        *value = in.get<Vec3>();
+    }
   }
 }
 
-SphereState sphere_state(const Particles& p, std::size_t i, std::uint64_t key) {
-  return {key,         p.id[i],     p.x[i],    p.v[i],        p.omega[i],       p.force[i],
-          p.torque[i], p.radius[i], p.mass[i], p.inv_mass[i], p.inv_inertia[i], p.material[i]};
+Unit unit_of(const Particles& p, const Bodies& b, std::size_t i) {
+  const std::uint32_t k = p.body[i];
+  if (k == kFreeBody) return {static_cast<std::uint32_t>(i), 1};
+  return {b.first[k], b.count[k]};
 }
 
-void append_sphere(Particles& p, const SphereState& s) {
+SphereState sphere_state(const Particles& p, const Bodies& b, std::size_t i, std::uint64_t key) {
+  const std::uint32_t k = p.body[i];
+  return {key,
+          p.id[i],
+          p.x[i],
+          p.v[i],
+          p.omega[i],
+          p.force[i],
+          p.torque[i],
+          p.radius[i],
+          p.mass[i],
+          p.inv_mass[i],
+          p.inv_inertia[i],
+          p.material[i],
+          k == kFreeBody ? kFreeBody : static_cast<std::uint32_t>(i - b.first[k])};
+}
+
+BodyState body_state(const Bodies& b, std::size_t k) {
+  return {b.id[k],
+          b.x[k],
+          b.v[k],
+          b.q[k],
+          b.angular_momentum[k],
+          b.omega[k],
+          b.force[k],
+          b.torque[k],
+          b.mass[k],
+          b.inv_inertia[k],
+          b.count[k],
+          b.template_index[k]};
+}
+
+void append_body(Bodies& b, const BodyState& s, std::uint32_t first) {
+  b.id.push_back(s.id);
+  b.x.push_back(s.x);
+  b.v.push_back(s.v);
+  b.q.push_back(s.q);
+  b.angular_momentum.push_back(s.angular_momentum);
+  b.omega.push_back(s.omega);
+  b.force.push_back(s.force);
+  b.torque.push_back(s.torque);
+  b.mass.push_back(s.mass);
+  b.inv_inertia.push_back(s.inv_inertia);
+  b.first.push_back(first);
+  b.count.push_back(s.count);
+  b.template_index.push_back(s.template_index);
+}
+
+void append_sphere(Particles& p, const SphereState& s, std::uint32_t body) {
   p.id.push_back(s.id);
   p.x.push_back(s.x);
   p.v.push_back(s.v);
@@ -57,67 +132,97 @@ void append_sphere(Particles& p, const SphereState& s) {
   p.inv_mass.push_back(s.inv_mass);
   p.inv_inertia.push_back(s.inv_inertia);
   p.material.push_back(s.material);
-  p.body.push_back(kFreeBody);
+  p.body.push_back(body);
 }
 
-void Domain::gather_particles(const Particles& local, Particles& global) {
+void Domain::gather_particles(const Particles& local, const Bodies& local_bodies, Particles& global,
+                              Bodies& global_bodies) {
+  // Each owned sphere, a clump's first sub-sphere followed by its clump.
   std::vector<char> mine;
-  for (std::size_t i = 0; i < local.size(); ++i)
-    if (owned[i]) put(mine, sphere_state(local, i, key[i]));
+  for (std::size_t i = 0; i < local.size(); ++i) {
+    if (!owned[i]) continue;
+    const SphereState s = sphere_state(local, local_bodies, i, key[i]);
+    put(mine, s);
+    if (s.sub == 0) put(mine, body_state(local_bodies, local.body[i]));
+  }
   const std::vector<char> all = comm_.gather(mine);
   if (comm_.rank() != 0) return;
-  std::vector<SphereState> spheres;
+  std::vector<std::pair<SphereState, BodyState>> spheres;
   spheres.reserve(all.size() / sizeof(SphereState));
-  for (ByteReader in(all); !in.done();) spheres.push_back(in.get<SphereState>());
+  for (ByteReader in(all); !in.done();) {
+    auto& [s, b] = spheres.emplace_back();
+    s = in.get<SphereState>();
+    if (s.sub == 0) b = in.get<BodyState>();
+  }
   std::sort(spheres.begin(), spheres.end(),
-            [](const SphereState& a, const SphereState& b) { return a.key < b.key; });
-  const std::uint64_t next_id = global.next_id;
+            [](const auto& a, const auto& b) { return a.first.key < b.first.key; });
+  const std::uint64_t next_id = global.next_id, next_body_id = global_bodies.next_id;
   global = Particles{};
   global.next_id = next_id;
   global.reserve(spheres.size());
-  for (const SphereState& s : spheres) append_sphere(global, s);
+  global_bodies = Bodies{};
+  global_bodies.next_id = next_body_id;
+  for (const auto& [s, b] : spheres) {
+    if (s.sub == 0) append_body(global_bodies, b, static_cast<std::uint32_t>(global.size()));
+    append_sphere(
+        global, s,
+        s.sub == kFreeBody ? kFreeBody : static_cast<std::uint32_t>(global_bodies.size() - 1));
+  }
 }
 
-std::vector<std::uint64_t> Domain::morton_keys(const Particles& p, double cell) {
-  // The box of all centres, as the serial sort takes it.
+std::vector<std::uint64_t> Domain::morton_keys(const Particles& p, const Bodies& b, double cell) {
+  // The owned units, each at the position that places it (a clump at its centre of mass) and
+  // named by the key of its first sphere; the box of all of them, as the serial sort takes it.
+  const auto first_of_unit = [&](std::size_t i) {
+    return p.body[i] == kFreeBody || b.first[p.body[i]] == i;
+  };
+  const auto at = [&](std::size_t i) { return p.body[i] == kFreeBody ? p.x[i] : b.x[p.body[i]]; };
   constexpr double big = std::numeric_limits<double>::max();
   Vec3 lo{big, big, big}, hi = -lo;
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (owned[i])
+    if (owned[i] && first_of_unit(i))
       for (int d = 0; d < 3; ++d) {
-        lo[d] = std::min(lo[d], p.x[i][d]);
-        hi[d] = std::max(hi[d], p.x[i][d]);
+        lo[d] = std::min(lo[d], at(i)[d]);
+        hi[d] = std::max(hi[d], at(i)[d]);
       }
   for (int d = 0; d < 3; ++d) {
     lo[d] = comm_.min(lo[d]);
     hi[d] = comm_.max(hi[d]);
   }
   const MortonCells cells = morton_cells(lo, hi, cell);
-  // (code, old key) of every sphere, sorted: the position in that order is the new key. Every
-  // rank sorts them all (N log N per rank; a distributed sort is left for later, docs/mpi.md).
+  // (code, old key, spheres) of every unit, sorted by code then old key: a unit's new first key
+  // is the number of spheres before it. Every rank sorts them all (N log N per rank; a
+  // distributed sort is left for later, docs/mpi.md).
   struct Entry {
-    std::uint64_t code, key;
+    std::uint64_t code, key, count;
   };
   std::vector<char> mine;
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (owned[i]) put(mine, Entry{cells.code(p.x[i]), key[i]});
+    if (owned[i] && first_of_unit(i))
+      put(mine, Entry{cells.code(at(i)), key[i], unit_of(p, b, i).count});
   const std::vector<char> all = comm_.all_gather(mine);
-  std::vector<std::pair<std::uint64_t, std::uint64_t>> order;
+  std::vector<Entry> order;
   order.reserve(all.size() / sizeof(Entry));
-  for (ByteReader in(all); !in.done();) {
-    const Entry e = in.get<Entry>();
-    order.emplace_back(e.code, e.key);
-  }
-  std::sort(order.begin(), order.end());
-  // New key of each old key, looked up by old key.
+  for (ByteReader in(all); !in.done();) order.push_back(in.get<Entry>());
+  std::sort(order.begin(), order.end(), [](const Entry& x, const Entry& y) {
+    return x.code != y.code ? x.code < y.code : x.key < y.key;
+  });
+  // New first key of each unit, looked up by its old first key.
   std::vector<std::pair<std::uint64_t, std::uint64_t>> by_old(order.size());
-  for (std::size_t s = 0; s < order.size(); ++s) by_old[s] = {order[s].second, s};
+  std::uint64_t next = 0;
+  for (std::size_t u = 0; u < order.size(); ++u) {
+    by_old[u] = {order[u].key, next};
+    next += order[u].count;
+  }
   std::sort(by_old.begin(), by_old.end());
   std::vector<std::uint64_t> fresh(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i)
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const std::uint64_t sub = i - unit_of(p, b, i).first;
     fresh[i] = std::lower_bound(by_old.begin(), by_old.end(),
-                                std::pair<std::uint64_t, std::uint64_t>{key[i], 0})
-                   ->second;
+                                std::pair<std::uint64_t, std::uint64_t>{key[i] - sub, 0})
+                   ->second +
+               sub;
+  }
   return fresh;
 }
 
@@ -168,11 +273,11 @@ std::vector<std::uint64_t> Domain::owned_sphere_steps(std::uint64_t step) {
   return per_rank;
 }
 
-std::vector<SphereState> Domain::all_owned(const Particles& p,
+std::vector<SphereState> Domain::all_owned(const Particles& p, const Bodies& b,
                                            const std::function<bool(std::size_t)>& pick) {
   std::vector<char> mine;
   for (std::size_t i = 0; i < owned.size(); ++i)
-    if (owned[i] && pick(i)) put(mine, sphere_state(p, i, key[i]));
+    if (owned[i] && pick(i)) put(mine, sphere_state(p, b, i, key[i]));
   const std::vector<char> all = comm_.all_gather(mine);
   std::vector<SphereState> spheres;
   spheres.reserve(all.size() / sizeof(SphereState));

@@ -5,6 +5,8 @@
 // local arrays are kept in key order, so every per-sphere sum runs in the serial order and the
 // run is bitwise the serial one. The Solver redistributes the spheres at every neighbour-list
 // rebuild (solver_domain.cpp); between rebuilds the owners send their ghosts' state each step.
+// A clump (multi-sphere body) travels whole: all its sub-spheres have one owner, the rank of its
+// first sub-sphere, and every rank near one of them holds them all.
 #pragma once
 
 #include <cstdint>
@@ -12,31 +14,58 @@
 #include <span>
 #include <vector>
 
+#include "dem/bodies.hpp"
 #include "dem/domain_grid.hpp"
 #include "dem/particles.hpp"
 #include "dem/rank_comm.hpp"
 
 namespace chutewear {
 
-/// Every per-sphere value of Particles for a free sphere, with its key: a sphere as it travels
-/// between the ranks.
+/// Every per-sphere value of Particles, with its key and its place in its clump: a sphere as it
+/// travels between the ranks. A clump's sub-spheres are one run of the serial storage, so their
+/// keys are consecutive: key − sub is the key of its first one.
 struct SphereState {
   std::uint64_t key;
   ParticleId id;
   Vec3 x, v, omega, force, torque;
   double radius, mass, inv_mass, inv_inertia;
   MaterialId material;
+  std::uint32_t sub;  ///< index in its clump (0: the first sub-sphere); kFreeBody for a free one
 };
 
-/// Sphere i of `p` with its key.
-SphereState sphere_state(const Particles& p, std::size_t i, std::uint64_t key);
-/// Appends a free sphere.
-void append_sphere(Particles& p, const SphereState& s);
+/// Every per-body value of Bodies but its first sphere's index: a clump as it travels, with its
+/// first sub-sphere.
+struct BodyState {
+  std::uint64_t id;
+  Vec3 x, v;
+  Quaternion q;
+  Vec3 angular_momentum, omega, force, torque;
+  double mass;
+  Vec3 inv_inertia;
+  std::uint32_t count, template_index;
+};
+
+/// Sphere i of `p` (of its clump in `b`, if any) with its key.
+SphereState sphere_state(const Particles& p, const Bodies& b, std::size_t i, std::uint64_t key);
+/// Body k of `b`.
+BodyState body_state(const Bodies& b, std::size_t k);
+/// Appends a sphere; `body` is its clump's index in the bodies it is laid out with, or kFreeBody.
+void append_sphere(Particles& p, const SphereState& s, std::uint32_t body);
+/// Appends a clump whose sub-spheres start at storage index `first`.
+void append_body(Bodies& b, const BodyState& s, std::uint32_t first);
+
+/// The storage indices [first, first + count) of the unit (a free sphere or a whole clump) that
+/// sphere i belongs to.
+struct Unit {
+  std::uint32_t first, count;
+};
+Unit unit_of(const Particles& p, const Bodies& b, std::size_t i);
 
 class Domain {
  public:
-  /// `halo` [m]: at least the largest diameter plus the largest skin, so that an owned sphere's
-  /// every neighbour-list partner is local. `sort_every` is the serial run's
+  /// `halo` [m]: at least the largest diameter plus the largest skin, plus the farthest a
+  /// clump's sub-sphere lies from its first one, so that an owned sphere's every neighbour-list
+  /// partner is local (unit_ranks). `sort_every` is the serial run's
   /// SolverSettings::sort_every (the decomposed solver sorts by the global Morton order at the
   /// same rebuilds), `particles` the global sphere count (fixed). Rank 0 starts owning every
   /// sphere, keys 0, 1, … in storage order; the first rebuild hands them out. The count follows
@@ -54,19 +83,30 @@ class Domain {
   std::vector<std::uint64_t> key;
   std::vector<std::uint8_t> owned;
   /// Per rank: the owned spheres whose state goes to it each step, and the ghosts that come
-  /// from it (local indices, in key order on both sides).
-  std::vector<std::vector<std::uint32_t>> send, recv;
+  /// from it (local indices, in key order on both sides); likewise the clumps (local bodies).
+  std::vector<std::vector<std::uint32_t>> send, recv, send_bodies, recv_bodies;
 
-  /// Sends every ghost its owner's state of the end of the step (x, v, ω, force, torque), so
-  /// that the next step's kick and drift give the ghost exactly the owner's values.
-  void exchange_ghosts(Particles& p);
-  /// The owned spheres of all ranks, in key order (the serial storage order), into `global` on
-  /// rank 0; collective.
-  void gather_particles(const Particles& local, Particles& global);
-  /// New keys in the global Morton order of the owned spheres' centres on cells of `cell` [m],
-  /// ties in the old key order: the order the serial run's sort gives (spatial_order.hpp).
-  /// Returns the new key of every local sphere (owned or ghost); collective.
-  std::vector<std::uint64_t> morton_keys(const Particles& p, double cell);
+  /// The rank that owns a unit whose spheres lie at `x` (a free sphere, or a clump's sub-spheres
+  /// in their order) and the other ranks that hold it as a ghost, ascending. A clump is owned by
+  /// the box of its first sub-sphere, so that its owner holds all its sub-spheres' partners (the
+  /// halo reaches its farthest sub-sphere) and sums their forces in the serial order; it is held
+  /// whole by every rank within the halo of one of its sub-spheres (or whose box holds one), so
+  /// that every holder places its sub-spheres from its pose.
+  int unit_ranks(std::span<const Vec3> x, std::vector<int>& holders) const;
+
+  /// Sends every ghost its owner's state of the end of the step (x, v, ω, force, torque; a
+  /// clump's pose, momenta, force and torque), so that the next step's kick and drift give the
+  /// ghost exactly the owner's values.
+  void exchange_ghosts(Particles& p, Bodies& b);
+  /// The owned spheres and clumps of all ranks, in key order (the serial storage order), into
+  /// `global` and `global_bodies` on rank 0; collective.
+  void gather_particles(const Particles& local, const Bodies& local_bodies, Particles& global,
+                        Bodies& global_bodies);
+  /// New keys in the global Morton order of the owned units (a free sphere at its centre, a
+  /// clump at its centre of mass, its sub-spheres consecutive) on cells of `cell` [m], ties in
+  /// the old key order: the order the serial run's sort gives (spatial_order.hpp). Returns the
+  /// new key of every local sphere (owned or ghost); collective.
+  std::vector<std::uint64_t> morton_keys(const Particles& p, const Bodies& b, double cell);
   /// Moves the grid's cuts to the quantiles of the owned spheres' work along each cut axis
   /// (domain_balance.hpp); `work[i]` is local sphere i's (0 for a ghost). Collective; the
   /// redistribution that follows hands the spheres out by the new cuts.
@@ -82,7 +122,7 @@ class Domain {
 
   /// The owned spheres of all ranks that `pick` (a local index) takes, in key order, on every
   /// rank; collective.
-  std::vector<SphereState> all_owned(const Particles& p,
+  std::vector<SphereState> all_owned(const Particles& p, const Bodies& b,
                                      const std::function<bool(std::size_t)>& pick);
   /// Call once the local arrays have grown to `local_particles` by appending spheres that every
   /// rank appended alike (a factory's insertions): they take the next keys in their order, as

@@ -3,7 +3,8 @@
 // rebuild each rank sends each sphere it owns, with all the contact state the solver keeps for
 // it, to the rank that owns it now and to the ranks that hold it as a ghost; the ranks then
 // lay their spheres out in key order and the rebuild merges the histories as it always does.
-// Contacts are counted and the mesh fields summed once, by the owner of the sphere.
+// A clump goes whole, its body state with its first sub-sphere (Domain::unit_ranks). Contacts
+// are counted and the mesh fields summed once, by the owner of the sphere.
 #include <algorithm>
 #include <cstddef>
 #include <span>
@@ -17,7 +18,7 @@
 namespace chutewear {
 namespace {
 
-// A sphere as it travels, before its contact state.
+// A sphere as it travels, before its clump's state (a first sub-sphere's) and contact state.
 struct SphereHeader {
   SphereState sphere;
   std::uint32_t pairs;       // half-list entries (i, j) with j after i in the key order
@@ -46,6 +47,7 @@ struct WallEntry {
 // A sphere received, with its state.
 struct Arrival {
   SphereHeader h;
+  BodyState body;  // when h.sphere.sub == 0
   std::vector<WallEntry> walls;
   Vec3 mesh_x_at_build;
   std::vector<CandidateEntry> candidates;
@@ -61,6 +63,7 @@ ContactHistory negated(const ContactHistory& h) {
 Arrival read_arrival(ByteReader& r, std::size_t walls) {
   Arrival a;
   a.h = r.get<SphereHeader>();
+  if (a.h.sphere.sub == 0) a.body = r.get<BodyState>();
   for (std::size_t w = 0; w < walls; ++w) a.walls.push_back(r.get<WallEntry>());
   if (a.h.mesh_rows) a.mesh_x_at_build = r.get<Vec3>();
   for (std::uint32_t k = 0; k < a.h.candidates; ++k)
@@ -69,14 +72,14 @@ Arrival read_arrival(ByteReader& r, std::size_t walls) {
   return a;
 }
 
-// Lays the received spheres out in key order: the particles `p` (its next_id kept), the
-// domain's keys and ownership, and in `s` their plane-wall, pair and mesh-candidate state; the
-// pair list as `list` (rows and partners, sorted). An owned sphere's row came from its owner,
-// whose copy of every pair of the sphere is right (all its partners are local there); a pair
+// Lays the received spheres out in key order: the particles `p` and clumps `b` (their next_id
+// kept), the domain's keys and ownership, and in `s` their plane-wall, pair and mesh-candidate
+// state; the pair list as `list` (rows and partners, sorted). An owned sphere's row came from its
+// owner, whose copy of every pair of the sphere is right (all its partners are local there); a pair
 // whose ends swapped in a new Morton order is seen from the other end, where its springs point
 // the other way (as in sort_particles).
 void lay_out(std::vector<Arrival>& in, std::size_t walls, bool mesh_rows, Domain& dom, Particles& p,
-             SolverState& s, NeighborList& list) {
+             Bodies& b, SolverState& s, NeighborList& list) {
   std::sort(in.begin(), in.end(),
             [](const Arrival& a, const Arrival& b) { return a.h.sphere.key < b.h.sphere.key; });
   const std::size_t m = in.size();
@@ -88,13 +91,18 @@ void lay_out(std::vector<Arrival>& in, std::size_t walls, bool mesh_rows, Domain
   p = Particles{};
   p.next_id = next_id;
   p.reserve(m);
+  const std::uint64_t next_body_id = b.next_id;
+  b = Bodies{};
+  b.next_id = next_body_id;
   dom.key.resize(m);
   dom.owned.resize(m);
   s.wall_touching.assign(walls * m, 0);
   s.wall_springs.assign(walls * m, s.wall_springs.keeps_rolling);
   for (std::size_t k = 0; k < m; ++k) {
     const SphereHeader& h = in[k].h;
-    append_sphere(p, h.sphere);
+    if (h.sphere.sub == 0) append_body(b, in[k].body, static_cast<std::uint32_t>(k));
+    append_sphere(p, h.sphere,
+                  h.sphere.sub == kFreeBody ? kFreeBody : static_cast<std::uint32_t>(b.size() - 1));
     dom.key[k] = h.sphere.key;
     dom.owned[k] = h.owned;
     for (std::size_t w = 0; w < walls; ++w) {
@@ -157,17 +165,26 @@ void lay_out(std::vector<Arrival>& in, std::size_t walls, bool mesh_rows, Domain
 }
 
 // The ghost lists of the per-step exchange, from the positions `x` of the neighbour build
-// (the same on the owner's and the holder's side).
-void list_ghosts(Domain& dom, const std::vector<Vec3>& x) {
-  for (auto& l : dom.send) l.clear();
-  for (auto& l : dom.recv) l.clear();
-  for (std::uint32_t s = 0; s < x.size(); ++s) {
-    if (!dom.owned[s]) {
-      dom.recv[static_cast<std::size_t>(dom.grid().owner(x[s]))].push_back(s);
-      continue;
-    }
-    for (const int g : dom.grid().ghost_ranks(x[s], dom.halo()))
-      dom.send[static_cast<std::size_t>(g)].push_back(s);
+// (the same on the owner's and the holder's side); a clump's with its first sub-sphere.
+void list_ghosts(Domain& dom, const std::vector<Vec3>& x, const Particles& p, const Bodies& b) {
+  for (auto* lists : {&dom.send, &dom.recv, &dom.send_bodies, &dom.recv_bodies})
+    for (auto& l : *lists) l.clear();
+  std::vector<int> holders;
+  for (std::uint32_t s = 0; s < x.size();) {
+    const Unit u = unit_of(p, b, s);
+    const std::uint32_t body = p.body[s];
+    const int owner = dom.unit_ranks(std::span(x).subspan(u.first, u.count), holders);
+    const auto add = [&](std::vector<std::vector<std::uint32_t>>& spheres,
+                         std::vector<std::vector<std::uint32_t>>& bodies, int rank) {
+      for (std::uint32_t k = u.first; k < u.first + u.count; ++k)
+        spheres[static_cast<std::size_t>(rank)].push_back(k);
+      if (body != kFreeBody) bodies[static_cast<std::size_t>(rank)].push_back(body);
+    };
+    if (!dom.owned[s])
+      add(dom.recv, dom.recv_bodies, owner);
+    else
+      for (const int g : holders) add(dom.send, dom.send_bodies, g);
+    s = u.first + u.count;
   }
 }
 
@@ -182,7 +199,9 @@ void Solver::put_record(std::vector<char>& out, std::size_t i,
   const std::uint32_t c1 = mesh_rows ? state_.mesh_candidates.row_start[i + 1] : 0;
   const std::uint32_t k0 = list_.row_start.empty() ? 0 : list_.row_start[i];
   const std::uint32_t k1 = list_.row_start.empty() ? 0 : list_.row_start[i + 1];
-  put(out, SphereHeader{sphere_state(p, i, key[i]), k1 - k0, c1 - c0, mesh_rows, 0});
+  const SphereState sphere = sphere_state(p, world_.bodies, i, key[i]);
+  put(out, SphereHeader{sphere, k1 - k0, c1 - c0, mesh_rows, 0});
+  if (sphere.sub == 0) put(out, body_state(world_.bodies, p.body[i]));
   for (std::size_t w = 0; w < world_.walls.size(); ++w) {
     const std::size_t slot = w * n + i;
     put(out, WallEntry{state_.wall_touching[slot], state_.wall_springs.get(slot)});
@@ -199,6 +218,7 @@ void Solver::redistribute() {
   Domain& dom = *domain_;
   RankComm& comm = dom.comm();
   const Particles& p = world_.particles;
+  const Bodies& bodies = world_.bodies;
   const std::size_t walls = world_.walls.size();
   // The serial run's sort, at the same rebuilds (sort_due with the global count): new keys.
   std::vector<std::uint64_t> key = dom.key;
@@ -206,7 +226,7 @@ void Solver::redistribute() {
       state_.rebuilds % dom.sort_every() == 0) {
     double r_max = 0.0;
     for (const double r : p.radius) r_max = std::max(r_max, r);
-    key = dom.morton_keys(p, 2.0 * comm.max(r_max) + state_.skin);
+    key = dom.morton_keys(p, bodies, 2.0 * comm.max(r_max) + state_.skin);
   }
   // The work of a sphere: itself and its half-list pairs (the contact pass's cost).
   std::vector<std::uint32_t> work(p.size(), 0);
@@ -216,13 +236,16 @@ void Solver::redistribute() {
   dom.rebalance(p, work);
   std::vector<std::vector<char>> to(static_cast<std::size_t>(comm.size()));
   std::vector<char> record;
+  std::vector<int> targets;  // of the unit of sphere i, from its first sphere on
+  int owner = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (!dom.owned[i]) continue;
     record.clear();
     put_record(record, i, key);
-    const int owner = dom.grid().owner(p.x[i]);
-    std::vector<int> targets = dom.grid().ghost_ranks(p.x[i], dom.halo());
-    targets.push_back(owner);
+    if (const Unit u = unit_of(p, bodies, i); u.first == i) {
+      owner = dom.unit_ranks(std::span(p.x).subspan(u.first, u.count), targets);
+      targets.push_back(owner);
+    }
     for (const int t : targets) {
       record[offsetof(SphereHeader, owned)] = static_cast<char>(t == owner);
       std::vector<char>& out = to[static_cast<std::size_t>(t)];
@@ -234,13 +257,13 @@ void Solver::redistribute() {
   for (const std::vector<char>& bytes : from)
     for (ByteReader r(bytes); !r.done();) in.push_back(read_arrival(r, walls));
   // The old pair list in the new numbering, for the rebuild's merge.
-  lay_out(in, walls, !state_.mesh_candidates.row_start.empty(), dom, world_.particles, state_,
-          list_);
+  lay_out(in, walls, !state_.mesh_candidates.row_start.empty(), dom, world_.particles,
+          world_.bodies, state_, list_);
   if (!state_.mesh_candidates.row_start.empty()) {
     mesh_records_.resize(state_.mesh_candidates.size());
     index_candidates_by_triangle();
   }
-  list_ghosts(dom, world_.particles.x);
+  list_ghosts(dom, world_.particles.x, world_.particles, world_.bodies);
   dom.account_load(state_.steps);
 }
 
@@ -256,22 +279,33 @@ std::vector<char> Solver::owned_records() const {
 
 RankResume resume_rank(World& world, Domain& domain, const SolverState& shared,
                        std::span<const std::vector<char>> records) {
-  const DomainGrid& grid = domain.grid();
   const int me = domain.comm().rank();
   const std::size_t walls = world.walls.size();
-  std::vector<Arrival> in;
+  // As the last redistribution would have placed each unit on this grid: owners and ghost
+  // holders from the positions of the neighbour build. A clump's sub-spheres follow each other
+  // in its owner's file.
+  std::vector<Arrival> in, unit;
+  std::vector<Vec3> x;
+  std::vector<int> holders;
   for (const std::vector<char>& bytes : records)
     for (ByteReader r(bytes); !r.done();) {
-      const Vec3 x = r.get<Vec3>();
-      Arrival a = read_arrival(r, walls);
-      // As the last redistribution would have placed it on this grid: owners and ghost holders
-      // from the positions of the neighbour build.
-      const bool owned = grid.owner(x) == me;
-      const std::vector<int> holders = grid.ghost_ranks(x, domain.halo());
+      unit.clear();
+      x.clear();
+      do {
+        x.push_back(r.get<Vec3>());
+        unit.push_back(read_arrival(r, walls));
+        unit.back().neighbor_x = x.back();
+      } while (unit.front().h.sphere.sub == 0 && unit.size() < unit.front().body.count &&
+               !r.done());
+      if (const std::uint32_t sub = unit.front().h.sphere.sub;
+          (sub != 0 && sub != kFreeBody) || (sub == 0 && unit.size() != unit.front().body.count))
+        throw RunError("checkpoint: a clump without all its sub-spheres");
+      const bool owned = domain.unit_ranks(x, holders) == me;
       if (!owned && std::find(holders.begin(), holders.end(), me) == holders.end()) continue;
-      a.h.owned = owned;
-      a.neighbor_x = x;
-      in.push_back(std::move(a));
+      for (Arrival& a : unit) {
+        a.h.owned = owned;
+        in.push_back(std::move(a));
+      }
     }
   // The state every rank shares (time, steps, rebuilds, skins, counts, mesh fields); the
   // per-sphere arrays follow from the records.
@@ -281,10 +315,10 @@ RankResume resume_rank(World& world, Domain& domain, const SolverState& shared,
   s.pair_springs.keeps_rolling = s.wall_springs.keeps_rolling = s.mesh_springs.keeps_rolling =
       rolling;
   NeighborList list;  // the resume constructor builds it again from the positions
-  lay_out(in, walls, !world.meshes.empty(), domain, world.particles, s, list);
+  lay_out(in, walls, !world.meshes.empty(), domain, world.particles, world.bodies, s, list);
   out.neighbor_positions.reserve(in.size());
   for (const Arrival& a : in) out.neighbor_positions.push_back(a.neighbor_x);
-  list_ghosts(domain, out.neighbor_positions);
+  list_ghosts(domain, out.neighbor_positions, world.particles, world.bodies);
   return out;
 }
 

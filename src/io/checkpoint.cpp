@@ -22,7 +22,9 @@ constexpr char kManifestMagic[8] = "CHWCKMF";  // a decomposed run's manifest
 constexpr char kRankMagic[8] = "CHWCKRK";      // and a rank's file
 // Version 11 no longer holds the solver's partner shares (rewritten before they are read).
 constexpr std::uint32_t kNoSharesVersion = 11;
-constexpr std::uint32_t kVersion = kNoSharesVersion;
+// Version 12's decomposed sphere records carry their clump (a serial checkpoint is unchanged).
+constexpr std::uint32_t kClumpRecordsVersion = 12;
+constexpr std::uint32_t kVersion = kClumpRecordsVersion;
 // The oldest version still read: version 9 lacks only the per-triangle fields added since
 // (field_table.hpp), which then start empty (a case without those wear models).
 constexpr std::uint32_t kOldestVersion = 9;

@@ -90,10 +90,12 @@ void write_decomposed_checkpoint(RankComm& comm, const std::string& dir, const C
   if (comm.rank() == 0) {
     Particles ids;
     ids.next_id = run.local.next_id;
+    Bodies body_ids;
+    body_ids.next_id = run.local_bodies.next_id;
     const Checkpoint shared{c.fingerprint,
                             solver.settings().dt,
                             std::move(ids),
-                            Bodies{},
+                            std::move(body_ids),
                             shared_state(solver.state()),
                             {},
                             run.sources,
@@ -116,6 +118,7 @@ void write_decomposed_checkpoint(RankComm& comm, const std::string& dir, const C
 DecomposedResume serial_as_set(const Checkpoint& ck, const Case& c) {
   World world = c.world;
   world.particles = ck.particles;
+  world.bodies = ck.bodies;
   const std::size_t n = ck.particles.size();
   // One box holding every sphere, keys 0, 1, … in storage order, all owned.
   SoloComm solo;
@@ -137,6 +140,7 @@ DecomposedResume serial_as_set(const Checkpoint& ck, const Case& c) {
                                    ck.pvd_frames,
                                    CouplingState{}};
   out.manifest.shared.particles.next_id = ck.particles.next_id;
+  out.manifest.shared.bodies.next_id = ck.bodies.next_id;
   out.records.push_back(solver.owned_records());
   return out;
 }
@@ -148,9 +152,12 @@ Checkpoint set_as_serial(const std::string& dir, const Case& c, double dt) {
   World world = c.world;
   world.particles = Particles{};
   world.particles.next_id = ck.particles.next_id;
+  world.bodies = Bodies{};
+  world.bodies.next_id = ck.bodies.next_id;
   Domain all(solo, DomainGrid{}, 0.0, 0, 0, set.manifest.particles);
   RankResume mine = resume_rank(world, all, ck.solver, set.records);
   ck.particles = std::move(world.particles);
+  ck.bodies = std::move(world.bodies);
   ck.solver = std::move(mine.state);
   ck.neighbor_positions = std::move(mine.neighbor_positions);
   return ck;

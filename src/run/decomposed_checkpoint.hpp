@@ -21,7 +21,8 @@ namespace chutewear {
 
 /// What a decomposed run checkpoints besides the solver (the serial checkpoint's counterparts).
 struct DecomposedRunState {
-  const Particles& local;  ///< this rank's spheres (their next_id is the run's)
+  const Particles& local;      ///< this rank's spheres (their next_id is the run's)
+  const Bodies& local_bodies;  ///< and clumps (likewise)
   const SourcesState& sources;
   std::uint64_t frames_written = 0, rows_written = 0;
   const PvdSeries::Frames& pvd_frames;  ///< rank 0's listing (empty elsewhere)

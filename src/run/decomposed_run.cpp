@@ -47,13 +47,16 @@ void centre_box(const Case& c, Vec3& lo, Vec3& hi) {
 
 // Every partner of an owned sphere in the neighbour list is local: the halo holds the largest
 // diameter (of the spheres at the start and of those the factories insert) plus the largest
-// skin.
+// skin, plus the farthest a clump's sub-sphere lies from its first one (whose box owns it).
 double halo_of(const Case& c) {
-  double r_max = 0.0;
+  double r_max = 0.0, reach = 0.0;
   for (const double r : c.world.particles.radius) r_max = std::max(r_max, r);
   for (const FactorySpec& f : c.factories)
     r_max = std::max(r_max, SizeSampler(f.sizes, f.density, f.name).max_radius());
-  return 2.0 * r_max + std::max(c.skin, c.max_skin);
+  for (const ClumpTemplate& t : c.world.clump_templates)
+    for (const SubSphere& s : t.spheres)
+      reach = std::max(reach, norm(s.centre - t.spheres.front().centre));
+  return 2.0 * r_max + std::max(c.skin, c.max_skin) + reach;
 }
 
 DomainGrid grid_of(const Case& c, const int dims[3]) {
@@ -93,7 +96,6 @@ void check_decomposable(const Case& c, int ranks, const int dims[3]) {
   const auto refuse = [&](const std::string& key, const std::string& what) {
     throw InputError(c.file + ": " + key + ": " + what + " not yet supported" + why);
   };
-  if (!c.world.clump_templates.empty() || c.world.bodies.size() > 0) refuse("clumps", "clumps are");
   if (c.chute) refuse("chute", "the coupled chute is");
   if (!c.outputs.trace_ids.empty()) refuse("outputs.trace", "traced particles are");
   const std::optional<std::size_t> n = spheres_to_hold(c);
@@ -115,7 +117,7 @@ void check_decomposable(const Case& c, int ranks, const int dims[3]) {
       msg << c.file << ": particles: the spheres span " << hi[d] - lo[d] << " m along "
           << axis_name[d] << ", cut into " << grid.n[d] << " boxes of " << width << " m for "
           << ranks << " MPI ranks: narrower than the halo of " << halo
-          << " m (largest diameter + skin); use fewer ranks";
+          << " m (largest diameter + skin + clump reach); use fewer ranks";
       throw InputError(msg.str());
     }
 }
@@ -176,8 +178,11 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
   }
   if (!root || resumed) {
     const std::uint64_t next_id = c.world.particles.next_id;  // factories number on alike
+    const std::uint64_t next_body_id = c.world.bodies.next_id;
     c.world.particles = Particles{};
     c.world.particles.next_id = next_id;
+    c.world.bodies = Bodies{};
+    c.world.bodies.next_id = next_body_id;
   }
   // The decomposition sorts by the global order at the serial run's rebuilds, not the solver.
   SolverSettings settings{dt, c.skin, c.max_skin};
@@ -188,6 +193,7 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
   if (resumed) {
     const Checkpoint& shared = resumed->manifest.shared;
     c.world.particles.next_id = shared.particles.next_id;
+    c.world.bodies.next_id = shared.bodies.next_id;
     RankResume mine = resume_rank(c.world, domain, shared.solver, resumed->records);
     // The load so far, unless it was shared among other ranks.
     domain.resume_load(
@@ -204,14 +210,14 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
   } else {
     solver_storage.emplace(c.world, settings, &domain);
     // The initial forces of the ghosts are their owners' (the owner has all their partners).
-    domain.exchange_ghosts(c.world.particles);
+    domain.exchange_ghosts(c.world.particles, c.world.bodies);
   }
   Solver& solver = *solver_storage;
   const std::uint64_t first_step = solver.step_count();
   // Every output goes through here: the spheres to rank 0, and the contact counts.
   const auto gather = [&]() -> const World& {
     solver.count_owned_contacts();
-    domain.gather_particles(c.world.particles, gathered.particles);
+    domain.gather_particles(c.world.particles, c.world.bodies, gathered.particles, gathered.bodies);
     return gathered;
   };
   const auto due = [dt](double time, double interval, std::uint64_t written) {
@@ -226,8 +232,8 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
     solver.count_owned_contacts();
     if (root) out->flush();
     write_decomposed_checkpoint(comm, options.out_dir, c, solver,
-                                {c.world.particles, sources.state(), frames_written, rows_written,
-                                 root ? out->frames() : no_frames, domain},
+                                {c.world.particles, c.world.bodies, sources.state(), frames_written,
+                                 rows_written, root ? out->frames() : no_frames, domain},
                                 ++sequence);
   };
   if (!resumed) {
@@ -256,7 +262,7 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
     if (!sources.empty()) sources.apply(solver, c.world, diag, {}, &domain);
     particle_steps += static_cast<double>(domain.global_particles());
     solver.step();
-    domain.exchange_ghosts(c.world.particles);
+    domain.exchange_ghosts(c.world.particles, c.world.bodies);
     if (due(solver.time(), c.outputs.timeseries_interval, rows_written)) {
       const World& w = gather();
       if (root) out->write_timeseries_row(solver, w, sources.state());

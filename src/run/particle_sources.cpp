@@ -67,8 +67,9 @@ bool ParticleSources::apply(Solver& solver, World& world, Diagnostics& diag,
           domain->halo() + factory.sizes().max_radius() + factory.spec().clearance;
       near_x.clear();
       near_r.clear();
-      for (const SphereState& s : domain->all_owned(
-               p, [&](std::size_t i) { return i < n_start && within(bounds, p.x[i], margin); })) {
+      for (const SphereState& s : domain->all_owned(p, world.bodies, [&](std::size_t i) {
+             return i < n_start && within(bounds, p.x[i], margin);
+           })) {
         near_x.push_back(s.x);
         near_r.push_back(s.radius);
       }
@@ -130,7 +131,7 @@ void ParticleSources::remove_outflows(Solver& solver, World& world, Domain* doma
   if (domain) {
     // The spheres some region takes, gathered from their owners in key order (the serial
     // storage order): the regions count and sum them as the serial run does, on every rank.
-    const std::vector<SphereState> taken = domain->all_owned(p, [&](std::size_t i) {
+    const std::vector<SphereState> taken = domain->all_owned(p, world.bodies, [&](std::size_t i) {
       return std::any_of(outflows_.begin(), outflows_.end(),
                          [&](const OutflowRegion& o) { return o.takes(p.x[i]); });
     });
@@ -142,18 +143,24 @@ void ParticleSources::remove_outflows(Solver& solver, World& world, Domain* doma
     }
     const std::vector<std::uint32_t> doomed = collect_outflows(x, mass);
     if (doomed.empty()) return;
-    std::vector<std::uint64_t> keys;
+    // A clump leaves whole when one of its sub-spheres does: the units taken, each named by
+    // the key of its first sphere (ascending, as the serial run counts them), with its mass (a
+    // sub-sphere carries its clump's).
+    std::vector<std::uint64_t> units;
     for (const std::uint32_t d : doomed) {
-      state_.removed_mass += taken[d].mass;
+      const SphereState& s = taken[d];
+      const std::uint64_t first = s.key - (s.sub == kFreeBody ? 0 : s.sub);
+      if (!units.empty() && units.back() == first) continue;
+      units.push_back(first);
+      state_.removed_mass += s.mass;
       ++state_.removed_count;
-      keys.push_back(taken[d].key);
     }
-    // Every local copy of them, owned or ghost (both lists ascend).
+    // Every local copy of their spheres, owned or ghost (both lists ascend).
     std::vector<std::uint32_t> local;
-    for (std::size_t i = 0, k = 0; i < domain->key.size() && k < keys.size(); ++i) {
-      while (k < keys.size() && keys[k] < domain->key[i]) ++k;
-      if (k < keys.size() && keys[k] == domain->key[i])
-        local.push_back(static_cast<std::uint32_t>(i));
+    for (std::size_t i = 0, k = 0; i < domain->key.size() && k < units.size(); ++i) {
+      const std::uint64_t first = domain->key[i] - (i - unit_of(p, world.bodies, i).first);
+      while (k < units.size() && units[k] < first) ++k;
+      if (k < units.size() && units[k] == first) local.push_back(static_cast<std::uint32_t>(i));
     }
     solver.remove_particles(local);
     return;

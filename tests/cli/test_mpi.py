@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: MIT
 """One case decomposed over MPI ranks (docs/mpi.md): `mpirun -np 2` and `mpirun -np 4
---oversubscribe` give bitwise the serial run's results (timeseries.csv, every particle and
-mesh frame, the summary's figures); a run stopped by Ctrl-C or by kill -9 of one rank resumes
+--oversubscribe` give bitwise the serial run's results (timeseries.csv, every particle, mesh
+and clump frame, the summary's figures), with spheres, clumps, factories and outflows; a run
+stopped by Ctrl-C or by kill -9 of one rank resumes
 from its per-rank checkpoint, on the same or another rank count, to bitwise the same results;
 what a decomposed run does not support yet, and a bad resume, are refused on every rank with
 one message from rank 0, exit 2."""
@@ -20,6 +21,7 @@ from cli_support import BIN, HERE, interrupt, pvd_files, run
 MPIEXEC = os.environ.get("CHUTEWEAR_MPIEXEC", "mpirun")
 POUR = os.path.join(HERE, "cases", "mpi_pour.yaml")
 FEED = os.path.join(HERE, "cases", "mpi_feed.yaml")
+CLUMPS = os.path.join(HERE, "cases", "mpi_clumps.yaml")
 # Open MPI refuses root without these (CI runs as root) and more ranks than cores without
 # oversubscription (CI has 2 cores); a rank waiting for a message yields its core rather than
 # polling, since ctest runs other tests beside this one.
@@ -74,6 +76,18 @@ def check_bitwise(test, serial_out, out, n, series, frames):
             other = os.path.join(out, os.path.basename(path))
             test.assertEqual(read(other), read(path), other)
         test.assertEqual(read(os.path.join(out, name)), read(os.path.join(serial_out, name)))
+
+
+def came_and_went(test, serial_out, fed):
+    """The serial run in `serial_out` fed more than `fed` particles (spheres or clumps), an
+    outflow took more than 100, and the sphere count passed kMinSorted (1024) meanwhile."""
+    balance = json.loads(read(os.path.join(serial_out, "summary.json")))["mass_balance"]
+    test.assertGreater(balance["fed_particles"], fed)
+    test.assertGreater(balance["removed_particles"], 100)
+    with open(os.path.join(serial_out, "timeseries.csv")) as f:
+        rows = [r.split(",") for r in f.read().splitlines()]
+    counts = [int(r[rows[0].index("particles")]) for r in rows[1:]]
+    test.assertGreater(max(counts), 1024)
 
 
 def start_mpirun(ranks, *args):
@@ -281,30 +295,64 @@ class DecomposedSourcesAreTheSerialRun(unittest.TestCase):
     def test_four_ranks_oversubscribed_are_bitwise_the_serial_run(self):
         self.check_same_as_serial(4)
 
+    def test_spheres_came_and_went(self):
+        came_and_went(self, self.serial, 100)
+
+
+class DecomposedClumpsAreTheSerialRun(unittest.TestCase):
+    """760 beads and 70 three-sphere clumps over a wearing STL plate, a factory feeding clumps
+    from above (each clump owned whole by the box of its first sub-sphere, held whole by every
+    rank near one of its sub-spheres, its body state exchanged each step) and an outflow below
+    (clumps deleted whole); the count passes kMinSorted, so the units are re-sorted in Morton
+    order (a clump at its centre of mass) while they come and go."""
+
+    @classmethod
+    def setUpClass(cls):
+        run_serial_and_decomposed(cls, CLUMPS)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    SERIES = ("particles.pvd", "mesh_plate.pvd", "bodies.pvd")
+
+    def check_same_as_serial(self, n):
+        self.assertEqual(self.serial_run.returncode, 0, self.serial_run.stderr)
+        out, r = self.ranks[n]
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        check_bitwise(self, self.serial, out, n, self.SERIES, 11)  # t = 0, 0.02, …, 0.2
+
+    def test_two_ranks_are_bitwise_the_serial_run(self):
+        self.check_same_as_serial(2)
+
+    def test_four_ranks_oversubscribed_are_bitwise_the_serial_run(self):
+        self.check_same_as_serial(4)
+
     def test_ctrl_c_on_two_ranks_then_resume_on_three(self):
-        # The factory's and the outflow's state, the sphere count and the next id come back
-        # from the checkpoint; the keys continue on the new grid.
+        # The clumps come back from the rank files, the factory's and the outflow's state, the
+        # sphere count and the next ids (of spheres and of clumps) from the manifest; the keys
+        # continue on the new grid.
         with tempfile.TemporaryDirectory() as d:
             out = os.path.join(d, "parts")
-            p = start_mpirun(2, "run", FEED, "--out", out, "--threads", "1", "--quiet")
+            p = start_mpirun(2, "run", CLUMPS, "--out", out, "--threads", "1", "--quiet")
             wait_for(self, p, os.path.join(out, "particles_00005.vtp"))
             p.send_signal(signal.SIGINT)
             _, err = p.communicate(timeout=60)
             self.assertNotEqual(p.returncode, 0, err)
-            r = mpirun(3, "run", FEED, "--out", out, "--threads", "1", "--quiet", "--resume")
+            r = mpirun(3, "run", CLUMPS, "--out", out, "--threads", "1", "--quiet", "--resume")
             self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
             self.assertGreater(json.loads(read(os.path.join(out, "summary.json")))
                                ["resumed_from_step"], 0)
-            check_bitwise(self, self.serial, out, 3, ("particles.pvd", "mesh_plate.pvd"), 11)
+            check_bitwise(self, self.serial, out, 3, self.SERIES, 11)
 
-    def test_spheres_came_and_went(self):
-        balance = json.loads(read(os.path.join(self.serial, "summary.json")))["mass_balance"]
-        self.assertGreater(balance["fed_particles"], 100)
-        self.assertGreater(balance["removed_particles"], 100)
-        with open(os.path.join(self.serial, "timeseries.csv")) as f:
-            rows = [r.split(",") for r in f.read().splitlines()]
-        counts = [int(r[rows[0].index("particles")]) for r in rows[1:]]
-        self.assertGreater(max(counts), 1024)
+    def test_clumps_came_and_went(self):
+        came_and_went(self, self.serial, 50)
+        # Clumps both arrived and left: the bodies' count rose above the fill's and fell again.
+        bodies = [int(re.search(rb'NumberOfPoints="(\d+)"', read(path)).group(1))
+                  for _, path in pvd_files(os.path.join(self.serial, "bodies.pvd"))]
+        self.assertEqual(bodies[0], 70)
+        self.assertGreater(max(bodies), 100)
+        self.assertLess(bodies[-1], max(bodies))
 
 
 class DecomposedRunRefuses(unittest.TestCase):
@@ -322,10 +370,6 @@ class DecomposedRunRefuses(unittest.TestCase):
             self.assertIn(key, errors[0])
             self.assertIn(why, errors[0])
             self.assertFalse(os.path.exists(out))
-
-    def test_clumps(self):
-        self.refused(2, os.path.join(HERE, "cases", "clumps.yaml"), "clumps:",
-                     "not yet supported with more than one MPI rank")
 
     def test_traced_particles(self):
         self.refused(2, os.path.join(HERE, "cases", "tiny.yaml"), "outputs.trace:",

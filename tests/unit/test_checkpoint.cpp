@@ -169,7 +169,7 @@ TEST(Checkpoint, VersionsNineAndTenStillRead) {
     read_checkpoint(path);
     ADD_FAILURE() << "version 8 was read";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("format version 8 (this build reads 9 to 11)"),
+    EXPECT_NE(std::string(e.what()).find("format version 8 (this build reads 9 to 12)"),
               std::string::npos)
         << e.what();
   }
