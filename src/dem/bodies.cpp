@@ -7,25 +7,57 @@
 
 namespace chutewear {
 
+BodyState body_state(const Bodies& b, std::size_t k) {
+  return {b.id[k],
+          b.x[k],
+          b.v[k],
+          b.q[k],
+          b.angular_momentum[k],
+          b.omega[k],
+          b.force[k],
+          b.torque[k],
+          b.mass[k],
+          b.inv_inertia[k],
+          b.count[k],
+          b.template_index[k]};
+}
+
+void append_body(Bodies& b, const BodyState& s, std::uint32_t first) {
+  b.id.push_back(s.id);
+  b.x.push_back(s.x);
+  b.v.push_back(s.v);
+  b.q.push_back(s.q);
+  b.angular_momentum.push_back(s.angular_momentum);
+  b.omega.push_back(s.omega);
+  b.force.push_back(s.force);
+  b.torque.push_back(s.torque);
+  b.mass.push_back(s.mass);
+  b.inv_inertia.push_back(s.inv_inertia);
+  b.first.push_back(first);
+  b.count.push_back(s.count);
+  b.template_index.push_back(s.template_index);
+}
+
 void add_clump(Bodies& bodies, Particles& particles, const ClumpTemplate& tmpl,
                std::uint32_t template_index, const Vec3& x, const Quaternion& q, const Vec3& v,
                const Vec3& omega, MaterialId material, double density) {
   const std::uint32_t b = static_cast<std::uint32_t>(bodies.size());
   const double mass = tmpl.mass(density);
   const Vec3 inertia = tmpl.principal_inertia(density);
-  bodies.id.push_back(bodies.next_id++);
-  bodies.x.push_back(x);
-  bodies.v.push_back(v);
-  bodies.q.push_back(q);
-  bodies.angular_momentum.push_back(angular_momentum_world(q, omega, inertia));
-  bodies.omega.push_back(omega);
-  bodies.force.push_back({});
-  bodies.torque.push_back({});
-  bodies.mass.push_back(mass);
-  bodies.inv_inertia.push_back({1.0 / inertia.x, 1.0 / inertia.y, 1.0 / inertia.z});
-  bodies.first.push_back(static_cast<std::uint32_t>(particles.size()));
-  bodies.count.push_back(static_cast<std::uint32_t>(tmpl.spheres.size()));
-  bodies.template_index.push_back(template_index);
+  append_body(bodies,
+              {bodies.next_id++,
+               x,
+               v,
+               q,
+               angular_momentum_world(q, omega, inertia),
+               omega,
+               {},
+               {},
+               mass,
+               Vec3{1.0 / inertia.x, 1.0 / inertia.y, 1.0 / inertia.z},
+               static_cast<std::uint32_t>(tmpl.spheres.size()),
+               template_index},
+              static_cast<std::uint32_t>(particles.size()));
   for (const SubSphere& s : tmpl.spheres) {
     particles.add(ParticleSpec{x + rotate(q, s.centre), v, omega, s.radius, material}, density);
     const std::size_t i = particles.size() - 1;
@@ -84,19 +116,8 @@ void remove_bodies_of(std::span<const std::uint32_t> spheres, Bodies& bodies,
     }
     if (gone[b]) continue;
     new_body[b] = static_cast<std::uint32_t>(kept.size());
-    kept.id.push_back(bodies.id[b]);
-    kept.x.push_back(bodies.x[b]);
-    kept.v.push_back(bodies.v[b]);
-    kept.q.push_back(bodies.q[b]);
-    kept.angular_momentum.push_back(bodies.angular_momentum[b]);
-    kept.omega.push_back(bodies.omega[b]);
-    kept.force.push_back(bodies.force[b]);
-    kept.torque.push_back(bodies.torque[b]);
-    kept.mass.push_back(bodies.mass[b]);
-    kept.inv_inertia.push_back(bodies.inv_inertia[b]);
-    kept.first.push_back(static_cast<std::uint32_t>(bodies.first[b] - removed_before));
-    kept.count.push_back(bodies.count[b]);
-    kept.template_index.push_back(bodies.template_index[b]);
+    append_body(kept, body_state(bodies, b),
+                static_cast<std::uint32_t>(bodies.first[b] - removed_before));
   }
   for (std::uint32_t& b : particles.body)
     if (b != kFreeBody) b = new_body[b];

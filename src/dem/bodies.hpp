@@ -38,6 +38,23 @@ struct Bodies {
   std::size_t size() const { return x.size(); }
 };
 
+/// Every per-body value of Bodies but its first sphere's index: one clump as a value (as it
+/// travels between the ranks of a decomposed run, with its first sub-sphere).
+struct BodyState {
+  std::uint64_t id;
+  Vec3 x, v;
+  Quaternion q;
+  Vec3 angular_momentum, omega, force, torque;
+  double mass;
+  Vec3 inv_inertia;
+  std::uint32_t count, template_index;
+};
+
+/// Body k of `b`.
+BodyState body_state(const Bodies& b, std::size_t k);
+/// Appends a clump whose sub-spheres start at storage index `first`.
+void append_body(Bodies& b, const BodyState& s, std::uint32_t first);
+
 /// Appends a clump of `tmpl` (index template_index of the world's templates) with its centre of
 /// mass at x, orientation q, velocity v and angular velocity omega: one body and its sub-spheres
 /// (material, density). The sub-spheres carry the clump's mass for the contact law's m*

@@ -89,37 +89,6 @@ SphereState sphere_state(const Particles& p, const Bodies& b, std::size_t i, std
           k == kFreeBody ? kFreeBody : static_cast<std::uint32_t>(i - b.first[k])};
 }
 
-BodyState body_state(const Bodies& b, std::size_t k) {
-  return {b.id[k],
-          b.x[k],
-          b.v[k],
-          b.q[k],
-          b.angular_momentum[k],
-          b.omega[k],
-          b.force[k],
-          b.torque[k],
-          b.mass[k],
-          b.inv_inertia[k],
-          b.count[k],
-          b.template_index[k]};
-}
-
-void append_body(Bodies& b, const BodyState& s, std::uint32_t first) {
-  b.id.push_back(s.id);
-  b.x.push_back(s.x);
-  b.v.push_back(s.v);
-  b.q.push_back(s.q);
-  b.angular_momentum.push_back(s.angular_momentum);
-  b.omega.push_back(s.omega);
-  b.force.push_back(s.force);
-  b.torque.push_back(s.torque);
-  b.mass.push_back(s.mass);
-  b.inv_inertia.push_back(s.inv_inertia);
-  b.first.push_back(first);
-  b.count.push_back(s.count);
-  b.template_index.push_back(s.template_index);
-}
-
 void append_sphere(Particles& p, const SphereState& s, std::uint32_t body) {
   p.id.push_back(s.id);
   p.x.push_back(s.x);

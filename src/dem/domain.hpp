@@ -33,26 +33,10 @@ struct SphereState {
   std::uint32_t sub;  ///< index in its clump (0: the first sub-sphere); kFreeBody for a free one
 };
 
-/// Every per-body value of Bodies but its first sphere's index: a clump as it travels, with its
-/// first sub-sphere.
-struct BodyState {
-  std::uint64_t id;
-  Vec3 x, v;
-  Quaternion q;
-  Vec3 angular_momentum, omega, force, torque;
-  double mass;
-  Vec3 inv_inertia;
-  std::uint32_t count, template_index;
-};
-
 /// Sphere i of `p` (of its clump in `b`, if any) with its key.
 SphereState sphere_state(const Particles& p, const Bodies& b, std::size_t i, std::uint64_t key);
-/// Body k of `b`.
-BodyState body_state(const Bodies& b, std::size_t k);
 /// Appends a sphere; `body` is its clump's index in the bodies it is laid out with, or kFreeBody.
 void append_sphere(Particles& p, const SphereState& s, std::uint32_t body);
-/// Appends a clump whose sub-spheres start at storage index `first`.
-void append_body(Bodies& b, const BodyState& s, std::uint32_t first);
 
 /// The storage indices [first, first + count) of the unit (a free sphere or a whole clump) that
 /// sphere i belongs to.
