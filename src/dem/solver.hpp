@@ -147,9 +147,9 @@ class Solver {
   void find_near_walls(double reach);
   /// Plane walls beyond this many are checked for every sphere at every step.
   static constexpr std::size_t kMaskedWalls = 64;
-  /// Decomposed runs (solver_domain.cpp): hands every owned sphere with its contact state to
-  /// its owner and ghost holders and lays the received spheres out in key order, at the start
-  /// of a rebuild (with the serial run's sort, when due).
+  /// Decomposed runs (solver_domain.cpp): sends every owned sphere with its contact state to
+  /// its owner and ghost holders on other ranks and lays the spheres kept and received out in
+  /// key order, at the start of a rebuild (with the serial run's sort, when due).
   void redistribute();
   /// Appends sphere i's record (its state, plane-wall slots, mesh candidates, half-list row
   /// with partner keys) under the keys `key` of the local spheres.

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
 // The solver's side of a decomposed run (domain.hpp, docs/mpi.md): at every neighbour-list
 // rebuild each rank sends each sphere it owns, with all the contact state the solver keeps for
-// it, to the rank that owns it now and to the ranks that hold it as a ghost; the ranks then
-// lay their spheres out in key order and the rebuild merges the histories as it always does.
+// it, to the rank that owns it now and to the ranks that hold it as a ghost (a sphere that stays
+// on its rank, owned or as a ghost, is taken from the rank's own arrays, with no record); the
+// ranks then lay their spheres out in key order and the rebuild merges the histories as it
+// always does.
 // A clump goes whole, its body state with its first sub-sphere (Domain::unit_ranks). Contacts
 // are counted and the mesh fields summed once, by the owner of the sphere.
 #include <algorithm>
@@ -44,47 +46,88 @@ struct WallEntry {
   ContactHistory springs;
 };
 
-// A sphere received, with its state.
-struct Arrival {
-  SphereHeader h;
-  BodyState body;  // when h.sphere.sub == 0
-  std::vector<WallEntry> walls;
-  Vec3 mesh_x_at_build;
+// The records received, in flat arrays: record r's plane-wall slots at [r · walls, (r + 1) ·
+// walls), its mesh candidates and half-list row from candidate_start[r] and pair_start[r] on,
+// its clump's state (a first sub-sphere's) at bodies[body_at[r]].
+struct Received {
+  std::size_t walls = 0;
+  std::vector<SphereHeader> header;
+  std::vector<std::uint32_t> body_at;
+  std::vector<BodyState> bodies;
+  std::vector<WallEntry> wall;
+  std::vector<Vec3> mesh_x_at_build;
+  std::vector<std::uint32_t> candidate_start{0};
   std::vector<CandidateEntry> candidates;
+  std::vector<std::uint32_t> pair_start{0};
   std::vector<PairEntry> pairs;
-  Vec3 neighbor_x;  // where the last neighbour list was built (read from a checkpoint only)
+  std::vector<Vec3> neighbor_x;  // where the last neighbour list was built (checkpoints only)
+
+  std::size_t size() const { return header.size(); }
+  // Appends the record at `r` (Solver::put_record's order).
+  void read(ByteReader& r) {
+    const SphereHeader& h = header.emplace_back(r.get<SphereHeader>());
+    body_at.push_back(static_cast<std::uint32_t>(bodies.size()));
+    if (h.sphere.sub == 0) bodies.push_back(r.get<BodyState>());
+    for (std::size_t w = 0; w < walls; ++w) wall.push_back(r.get<WallEntry>());
+    mesh_x_at_build.push_back(h.mesh_rows ? r.get<Vec3>() : Vec3{});
+    for (std::uint32_t k = 0; k < h.candidates; ++k) candidates.push_back(r.get<CandidateEntry>());
+    candidate_start.push_back(static_cast<std::uint32_t>(candidates.size()));
+    for (std::uint32_t k = 0; k < h.pairs; ++k) pairs.push_back(r.get<PairEntry>());
+    pair_start.push_back(static_cast<std::uint32_t>(pairs.size()));
+  }
+  // Drops the records from n on.
+  void truncate(std::size_t n) {
+    bodies.resize(body_at[n]);
+    candidates.resize(candidate_start[n]);
+    pairs.resize(pair_start[n]);
+    header.resize(n);
+    body_at.resize(n);
+    wall.resize(n * walls);
+    mesh_x_at_build.resize(n);
+    candidate_start.resize(n + 1);
+    pair_start.resize(n + 1);
+    neighbor_x.resize(std::min(neighbor_x.size(), n));
+  }
+};
+
+// A rank's spheres and their contact state before a rebuild, moved aside: the spheres it keeps
+// (owned, or a ghost it holds, after the rebuild too) are laid out from here, without a record.
+struct Kept {
+  Particles p;
+  Bodies b;
+  std::vector<std::uint64_t> key;  // the new keys
+  NeighborList list;
+  std::vector<std::uint8_t> pair_touching, wall_touching, mesh_touching;
+  ContactSprings pair_springs, wall_springs, mesh_springs;
+  MeshCandidates candidates;
+  std::vector<Vec3> mesh_x_at_build;
+};
+
+// Where the sphere of a slot of the new layout comes from: record `from` of the Received, or
+// index `from` of the Kept spheres.
+struct Slot {
+  std::uint64_t key;
+  std::uint32_t from;
+  std::uint8_t kept;
+  std::uint8_t owned;
 };
 
 ContactHistory negated(const ContactHistory& h) {
   return {-h.shear, -h.rolling};
 }
 
-// The rest of a sphere's record after its header (Solver::put_record's order).
-Arrival read_arrival(ByteReader& r, std::size_t walls) {
-  Arrival a;
-  a.h = r.get<SphereHeader>();
-  if (a.h.sphere.sub == 0) a.body = r.get<BodyState>();
-  for (std::size_t w = 0; w < walls; ++w) a.walls.push_back(r.get<WallEntry>());
-  if (a.h.mesh_rows) a.mesh_x_at_build = r.get<Vec3>();
-  for (std::uint32_t k = 0; k < a.h.candidates; ++k)
-    a.candidates.push_back(r.get<CandidateEntry>());
-  for (std::uint32_t k = 0; k < a.h.pairs; ++k) a.pairs.push_back(r.get<PairEntry>());
-  return a;
-}
-
-// Lays the received spheres out in key order: the particles `p` and clumps `b` (their next_id
-// kept), the domain's keys and ownership, and in `s` their plane-wall, pair and mesh-candidate
-// state; the pair list as `list` (rows and partners, sorted). An owned sphere's row came from its
-// owner, whose copy of every pair of the sphere is right (all its partners are local there); a pair
-// whose ends swapped in a new Morton order is seen from the other end, where its springs point
-// the other way (as in sort_particles).
-void lay_out(std::vector<Arrival>& in, std::size_t walls, bool mesh_rows, Domain& dom, Particles& p,
-             Bodies& b, SolverState& s, NeighborList& list) {
-  std::sort(in.begin(), in.end(),
-            [](const Arrival& a, const Arrival& b) { return a.h.sphere.key < b.h.sphere.key; });
-  const std::size_t m = in.size();
+// Lays the spheres of `slots` out in key order (`slots` sorted): the particles `p` and clumps
+// `b` (their next_id kept), the domain's keys and ownership, and in `s` their plane-wall, pair
+// and mesh-candidate state; the pair list as `list` (rows and partners, sorted). An owned
+// sphere's row came from its owner, whose copy of every pair of the sphere is right (all its
+// partners are local there); a pair whose ends swapped in a new Morton order is seen from the
+// other end, where its springs point the other way (as in sort_particles).
+void lay_out(std::vector<Slot>& slots, const Kept& kept, const Received& in, bool mesh_rows,
+             Domain& dom, Particles& p, Bodies& b, SolverState& s, NeighborList& list) {
+  std::sort(slots.begin(), slots.end(), [](const Slot& x, const Slot& y) { return x.key < y.key; });
+  const std::size_t m = slots.size(), walls = in.walls, n_kept = kept.p.size();
   for (std::size_t k = 1; k < m; ++k)
-    if (in[k].h.sphere.key == in[k - 1].h.sphere.key)
+    if (slots[k].key == slots[k - 1].key)
       throw RunError("decomposition: a sphere arrived twice on rank " +
                      std::to_string(dom.comm().rank()));
   const std::uint64_t next_id = p.next_id;
@@ -99,15 +142,26 @@ void lay_out(std::vector<Arrival>& in, std::size_t walls, bool mesh_rows, Domain
   s.wall_touching.assign(walls * m, 0);
   s.wall_springs.assign(walls * m, s.wall_springs.keeps_rolling);
   for (std::size_t k = 0; k < m; ++k) {
-    const SphereHeader& h = in[k].h;
-    if (h.sphere.sub == 0) append_body(b, in[k].body, static_cast<std::uint32_t>(k));
-    append_sphere(p, h.sphere,
-                  h.sphere.sub == kFreeBody ? kFreeBody : static_cast<std::uint32_t>(b.size() - 1));
-    dom.key[k] = h.sphere.key;
-    dom.owned[k] = h.owned;
+    const Slot& t = slots[k];
+    const SphereState sphere =
+        t.kept ? sphere_state(kept.p, kept.b, t.from, t.key) : in.header[t.from].sphere;
+    if (sphere.sub == 0)
+      append_body(b,
+                  t.kept ? body_state(kept.b, kept.p.body[t.from]) : in.bodies[in.body_at[t.from]],
+                  static_cast<std::uint32_t>(k));
+    append_sphere(p, sphere,
+                  sphere.sub == kFreeBody ? kFreeBody : static_cast<std::uint32_t>(b.size() - 1));
+    dom.key[k] = t.key;
+    dom.owned[k] = t.owned;
     for (std::size_t w = 0; w < walls; ++w) {
-      s.wall_touching[w * m + k] = in[k].walls[w].touching;
-      s.wall_springs.set(w * m + k, in[k].walls[w].springs);
+      if (t.kept) {
+        s.wall_touching[w * m + k] = kept.wall_touching[w * n_kept + t.from];
+        s.wall_springs.set(w * m + k, kept.wall_springs.get(w * n_kept + t.from));
+      } else {
+        const WallEntry& e = in.wall[t.from * walls + w];
+        s.wall_touching[w * m + k] = e.touching;
+        s.wall_springs.set(w * m + k, e.springs);
+      }
     }
   }
 
@@ -115,34 +169,65 @@ void lay_out(std::vector<Arrival>& in, std::size_t walls, bool mesh_rows, Domain
     const auto it = std::lower_bound(dom.key.begin(), dom.key.end(), k);
     return it != dom.key.end() && *it == k ? it - dom.key.begin() : -1;
   };
+  // The new slot of each kept sphere (a partner of a kept row), −1 where it went.
+  std::vector<std::int64_t> slot_of_kept(n_kept);
+  for (std::size_t j = 0; j < n_kept; ++j) slot_of_kept[j] = index_of(kept.key[j]);
+  // The pairs (i < j) of the new rows: counted per row, placed, then each row sorted by partner
+  // (a pair is in one record only, so the rows are those of a sort of all pairs).
   struct LocalPair {
     std::uint32_t i, j;
     std::uint8_t touching;
     ContactHistory springs;
   };
-  std::vector<LocalPair> pairs;
-  for (std::size_t k = 0; k < m; ++k)
-    for (const PairEntry& e : in[k].pairs) {
-      const std::int64_t j = index_of(e.partner);
-      if (j < 0) continue;
-      const auto a = static_cast<std::uint32_t>(k), b = static_cast<std::uint32_t>(j);
-      pairs.push_back(a < b ? LocalPair{a, b, e.touching, e.springs}
-                            : LocalPair{b, a, e.touching, negated(e.springs)});
+  const auto each_pair = [&](auto&& take) {
+    for (std::size_t k = 0; k < m; ++k) {
+      const Slot& t = slots[k];
+      const auto a = static_cast<std::uint32_t>(k);
+      const auto add = [&](std::int64_t j, std::uint8_t touching, const ContactHistory& springs) {
+        if (j < 0) return;
+        const auto b = static_cast<std::uint32_t>(j);
+        take(a < b ? LocalPair{a, b, touching, springs}
+                   : LocalPair{b, a, touching, negated(springs)});
+      };
+      if (t.kept) {
+        if (kept.list.row_start.empty()) continue;
+        for (std::uint32_t e = kept.list.row_start[t.from]; e < kept.list.row_start[t.from + 1];
+             ++e)
+          add(slot_of_kept[kept.list.partner[e]], kept.pair_touching[e], kept.pair_springs.get(e));
+      } else {
+        for (std::uint32_t e = in.pair_start[t.from]; e < in.pair_start[t.from + 1]; ++e)
+          add(index_of(in.pairs[e].partner), in.pairs[e].touching, in.pairs[e].springs);
+      }
     }
-  std::sort(pairs.begin(), pairs.end(), [](const LocalPair& x, const LocalPair& y) {
-    return x.i != y.i ? x.i < y.i : x.j < y.j;
-  });
+  };
   list = NeighborList{};
   list.row_start.assign(m + 1, 0);
-  s.pair_springs.assign(0, s.pair_springs.keeps_rolling);
-  s.pair_touching.clear();
-  for (const LocalPair& e : pairs) {
-    ++list.row_start[e.i + 1];
-    list.partner.push_back(e.j);
-    s.pair_springs.push_back(e.springs);
-    s.pair_touching.push_back(e.touching);
-  }
+  each_pair([&](const LocalPair& e) { ++list.row_start[e.i + 1]; });
   for (std::size_t k = 0; k < m; ++k) list.row_start[k + 1] += list.row_start[k];
+  const std::uint32_t count = list.row_start[m];
+  list.partner.resize(count);
+  s.pair_springs.assign(count, s.pair_springs.keeps_rolling);
+  s.pair_touching.resize(count);
+  {
+    std::vector<std::uint32_t> next(list.row_start.begin(), list.row_start.end() - 1);
+    each_pair([&](const LocalPair& e) {
+      const std::uint32_t at = next[e.i]++;
+      list.partner[at] = e.j;
+      s.pair_touching[at] = e.touching;
+      s.pair_springs.set(at, e.springs);
+    });
+  }
+  // Each row by partner, its state along (rows are short: an insertion sort).
+  for (std::size_t k = 0; k < m; ++k)
+    for (std::uint32_t e = list.row_start[k] + 1; e < list.row_start[k + 1]; ++e)
+      for (std::uint32_t f = e; f > list.row_start[k] && list.partner[f - 1] > list.partner[f];
+           --f) {
+        std::swap(list.partner[f - 1], list.partner[f]);
+        std::swap(s.pair_touching[f - 1], s.pair_touching[f]);
+        const ContactHistory h = s.pair_springs.get(f - 1);
+        s.pair_springs.set(f - 1, s.pair_springs.get(f));
+        s.pair_springs.set(f, h);
+      }
 
   // Mesh candidates: each sphere's row as its owner had it (built at the same time, for the
   // same position and skin, it is the row this rank would build).
@@ -153,13 +238,24 @@ void lay_out(std::vector<Arrival>& in, std::size_t walls, bool mesh_rows, Domain
   s.mesh_touching.clear();
   s.mesh_x_at_build.resize(m);
   for (std::size_t k = 0; k < m; ++k) {
-    for (const CandidateEntry& e : in[k].candidates) {
-      c.ref.push_back(e.ref);
-      s.mesh_springs.push_back(e.springs);
-      s.mesh_touching.push_back(e.touching);
+    const Slot& t = slots[k];
+    if (t.kept) {
+      for (std::uint32_t e = kept.candidates.row_start[t.from];
+           e < kept.candidates.row_start[t.from + 1]; ++e) {
+        c.ref.push_back(kept.candidates.ref[e]);
+        s.mesh_springs.push_back(kept.mesh_springs.get(e));
+        s.mesh_touching.push_back(kept.mesh_touching[e]);
+      }
+      s.mesh_x_at_build[k] = kept.mesh_x_at_build[t.from];
+    } else {
+      for (std::uint32_t e = in.candidate_start[t.from]; e < in.candidate_start[t.from + 1]; ++e) {
+        c.ref.push_back(in.candidates[e].ref);
+        s.mesh_springs.push_back(in.candidates[e].springs);
+        s.mesh_touching.push_back(in.candidates[e].touching);
+      }
+      s.mesh_x_at_build[k] = in.mesh_x_at_build[t.from];
     }
     c.row_start.push_back(static_cast<std::uint32_t>(c.ref.size()));
-    s.mesh_x_at_build[k] = in[k].mesh_x_at_build;
   }
   s.mesh_candidates = std::move(c);
 }
@@ -219,7 +315,6 @@ void Solver::redistribute() {
   RankComm& comm = dom.comm();
   const Particles& p = world_.particles;
   const Bodies& bodies = world_.bodies;
-  const std::size_t walls = world_.walls.size();
   // The serial run's sort, at the same rebuilds (sort_due with the global count): new keys.
   std::vector<std::uint64_t> key = dom.key;
   if (dom.sort_every() > 0 && dom.global_particles() > kMinSorted &&
@@ -234,31 +329,53 @@ void Solver::redistribute() {
     if (dom.owned[i])
       work[i] = 1 + (list_.row_start.empty() ? 0 : list_.row_start[i + 1] - list_.row_start[i]);
   dom.rebalance(p, work);
+  // Records go to the other ranks; the spheres this rank keeps stay in its arrays.
+  const int me = comm.rank();
   std::vector<std::vector<char>> to(static_cast<std::size_t>(comm.size()));
-  std::vector<char> record;
+  std::vector<Slot> slots;
   std::vector<int> targets;  // of the unit of sphere i, from its first sphere on
   int owner = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (!dom.owned[i]) continue;
-    record.clear();
-    put_record(record, i, key);
     if (const Unit u = unit_of(p, bodies, i); u.first == i) {
       owner = dom.unit_ranks(std::span(p.x).subspan(u.first, u.count), targets);
       targets.push_back(owner);
     }
     for (const int t : targets) {
-      record[offsetof(SphereHeader, owned)] = static_cast<char>(t == owner);
+      if (t == me) {
+        slots.push_back({key[i], static_cast<std::uint32_t>(i), 1, t == owner});
+        continue;
+      }
       std::vector<char>& out = to[static_cast<std::size_t>(t)];
-      out.insert(out.end(), record.begin(), record.end());
+      const std::size_t at = out.size();
+      put_record(out, i, key);
+      out[at + offsetof(SphereHeader, owned)] = static_cast<char>(t == owner);
     }
   }
   const std::vector<std::vector<char>> from = comm.exchange(to);
-  std::vector<Arrival> in;
+  Received in;
+  in.walls = world_.walls.size();
   for (const std::vector<char>& bytes : from)
-    for (ByteReader r(bytes); !r.done();) in.push_back(read_arrival(r, walls));
+    for (ByteReader r(bytes); !r.done();) {
+      in.read(r);
+      slots.push_back({in.header.back().sphere.key, static_cast<std::uint32_t>(in.size() - 1), 0,
+                       in.header.back().owned});
+    }
+  Kept kept{std::move(world_.particles),
+            std::move(world_.bodies),
+            std::move(key),
+            std::move(list_),
+            std::move(state_.pair_touching),
+            std::move(state_.wall_touching),
+            std::move(state_.mesh_touching),
+            std::move(state_.pair_springs),
+            std::move(state_.wall_springs),
+            std::move(state_.mesh_springs),
+            std::move(state_.mesh_candidates),
+            std::move(state_.mesh_x_at_build)};
   // The old pair list in the new numbering, for the rebuild's merge.
-  lay_out(in, walls, !state_.mesh_candidates.row_start.empty(), dom, world_.particles,
-          world_.bodies, state_, list_);
+  lay_out(slots, kept, in, !kept.candidates.row_start.empty(), dom, world_.particles, world_.bodies,
+          state_, list_);
   if (!state_.mesh_candidates.row_start.empty()) {
     mesh_records_.resize(state_.mesh_candidates.size());
     index_candidates_by_triangle();
@@ -280,32 +397,32 @@ std::vector<char> Solver::owned_records() const {
 RankResume resume_rank(World& world, Domain& domain, const SolverState& shared,
                        std::span<const std::vector<char>> records) {
   const int me = domain.comm().rank();
-  const std::size_t walls = world.walls.size();
   // As the last redistribution would have placed each unit on this grid: owners and ghost
   // holders from the positions of the neighbour build. A clump's sub-spheres follow each other
   // in its owner's file.
-  std::vector<Arrival> in, unit;
-  std::vector<Vec3> x;
+  Received in;
+  in.walls = world.walls.size();
+  std::vector<Slot> slots;
   std::vector<int> holders;
   for (const std::vector<char>& bytes : records)
     for (ByteReader r(bytes); !r.done();) {
-      unit.clear();
-      x.clear();
+      const std::size_t first = in.size();
       do {
-        x.push_back(r.get<Vec3>());
-        unit.push_back(read_arrival(r, walls));
-        unit.back().neighbor_x = x.back();
-      } while (unit.front().h.sphere.sub == 0 && unit.size() < unit.front().body.count &&
-               !r.done());
-      if (const std::uint32_t sub = unit.front().h.sphere.sub;
-          (sub != 0 && sub != kFreeBody) || (sub == 0 && unit.size() != unit.front().body.count))
+        in.neighbor_x.push_back(r.get<Vec3>());
+        in.read(r);
+      } while (in.header[first].sphere.sub == 0 &&
+               in.size() - first < in.bodies[in.body_at[first]].count && !r.done());
+      if (const std::uint32_t sub = in.header[first].sphere.sub;
+          (sub != 0 && sub != kFreeBody) ||
+          (sub == 0 && in.size() - first != in.bodies[in.body_at[first]].count))
         throw RunError("checkpoint: a clump without all its sub-spheres");
-      const bool owned = domain.unit_ranks(x, holders) == me;
-      if (!owned && std::find(holders.begin(), holders.end(), me) == holders.end()) continue;
-      for (Arrival& a : unit) {
-        a.h.owned = owned;
-        in.push_back(std::move(a));
+      const bool owned = domain.unit_ranks(std::span(in.neighbor_x).subspan(first), holders) == me;
+      if (!owned && std::find(holders.begin(), holders.end(), me) == holders.end()) {
+        in.truncate(first);
+        continue;
       }
+      for (std::size_t k = first; k < in.size(); ++k)
+        slots.push_back({in.header[k].sphere.key, static_cast<std::uint32_t>(k), 0, owned});
     }
   // The state every rank shares (time, steps, rebuilds, skins, counts, mesh fields); the
   // per-sphere arrays follow from the records.
@@ -315,9 +432,9 @@ RankResume resume_rank(World& world, Domain& domain, const SolverState& shared,
   s.pair_springs.keeps_rolling = s.wall_springs.keeps_rolling = s.mesh_springs.keeps_rolling =
       rolling;
   NeighborList list;  // the resume constructor builds it again from the positions
-  lay_out(in, walls, !world.meshes.empty(), domain, world.particles, world.bodies, s, list);
-  out.neighbor_positions.reserve(in.size());
-  for (const Arrival& a : in) out.neighbor_positions.push_back(a.neighbor_x);
+  lay_out(slots, Kept{}, in, !world.meshes.empty(), domain, world.particles, world.bodies, s, list);
+  out.neighbor_positions.reserve(slots.size());
+  for (const Slot& t : slots) out.neighbor_positions.push_back(in.neighbor_x[t.from]);
   list_ghosts(domain, out.neighbor_positions, world.particles, world.bodies);
   return out;
 }
