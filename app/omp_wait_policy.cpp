@@ -1,20 +1,70 @@
 // SPDX-License-Identifier: MIT
 // libgomp's default spins a waiting thread at every barrier for ~300 000 iterations before it
 // sleeps; with another process on one of the cores, the spinner takes that core from the thread
-// everyone waits for (docs/performance.md). Passive waiting sleeps at once.
+// everyone waits for. Sleeping at once costs a futex wake-up per barrier instead, some 10 % of
+// a flowing case's step on an idle machine. So: a short spin when the machine has a free core
+// for every thread at the start, none otherwise (docs/performance.md, "Threads on a busy
+// machine").
 #include "app/omp_wait_policy.hpp"
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "dem/parallel.hpp"
 
 namespace chutewear::app {
+namespace {
+
+// The threads the command asks for: `--threads N` or `--threads=N`, else the default, every
+// core the process may use.
+int requested_threads(char** argv, int cores) {
+  for (char** a = argv + 1; *a != nullptr; ++a) {
+    const char* value = nullptr;
+    if (std::strcmp(*a, "--threads") == 0 && a[1] != nullptr) value = a[1];
+    if (std::strncmp(*a, "--threads=", 10) == 0) value = *a + 10;
+    if (value != nullptr) return std::max(1, std::atoi(value));
+  }
+  return cores;
+}
+
+// The load average over the last minute (runnable processes), or a full machine when it cannot
+// be read.
+double load_last_minute(int cores) {
+  double load = cores;
+  if (std::FILE* f = std::fopen("/proc/loadavg", "r")) {
+    if (std::fscanf(f, "%lf", &load) != 1) load = cores;
+    std::fclose(f);
+  }
+  return load;
+}
+
+}  // namespace
+
+int spin_count_for(double load, int threads, int cores) {
+  return load + threads <= cores + 0.5 ? kIdleSpinCount : 0;
+}
 
 void ensure_wait_policy(char** argv) {
-  if (std::getenv("OMP_WAIT_POLICY") != nullptr || std::getenv("GOMP_SPINCOUNT") != nullptr) return;
-  if (setenv("OMP_WAIT_POLICY", "PASSIVE", 1) != 0) return;
+  // Chosen by this very process before it executed itself again (execv keeps the pid); a
+  // child (a sweep's runs) chooses anew, for the load it starts into.
+  const std::string me = std::to_string(getpid());
+  if (const char* chosen = std::getenv("CHUTEWEAR_WAIT_CHOSEN_BY"); chosen && me == chosen) return;
+  const bool ours = std::getenv("CHUTEWEAR_WAIT_CHOSEN_BY") != nullptr;
+  if (!ours && (std::getenv("OMP_WAIT_POLICY") != nullptr || std::getenv("GOMP_SPINCOUNT") != nullptr))
+    return;  // the user's own choice
+  const int cores = available_cores();
+  const int spin = spin_count_for(load_last_minute(cores), requested_threads(argv, cores), cores);
+  if (setenv("OMP_WAIT_POLICY", "PASSIVE", 1) != 0 ||
+      setenv("GOMP_SPINCOUNT", std::to_string(spin).c_str(), 1) != 0 ||
+      setenv("CHUTEWEAR_WAIT_CHOSEN_BY", me.c_str(), 1) != 0)
+    return;
   execv("/proc/self/exe", argv);
-  // Still here: no /proc. The variable is set, so children (a sweep's runs) get it anyway.
+  // Still here: no /proc. The variables are set, so children get a choice anyway.
 }
 
 }  // namespace chutewear::app
