@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <span>
 #include <utility>
 #include <vector>
@@ -33,6 +34,15 @@ void permute_in_place(std::span<T> v, const OldOf& old_of, std::vector<bool>& do
       at = from;
     }
   }
+}
+
+/// Runs every job once, several at a time on `threads` threads: the renumberings of the spatial
+/// sort are independent arrays, each permuted by one thread (with its own scratch), so the
+/// result is the serial one.
+inline void run_each(const std::vector<std::function<void()>>& jobs, int threads) {
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(jobs.size());
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (std::ptrdiff_t k = 0; k < n; ++k) jobs[static_cast<std::size_t>(k)]();
 }
 
 }  // namespace chutewear

@@ -2,8 +2,10 @@
 // The solver's side of the spatial sort (spatial_order.hpp): when it is due, and how the
 // contact state it keeps per sphere follows the new numbering.
 #include <algorithm>
+#include <functional>
 #include <span>
 
+#include "dem/parallel.hpp"
 #include "dem/permute_in_place.hpp"
 #include "dem/solver.hpp"
 #include "dem/spatial_order.hpp"
@@ -25,14 +27,22 @@ void Solver::sort_particles() {
   apply_order(order, p, world_.bodies);
   const std::vector<std::uint32_t>& new_of_old = order.new_of_old;
 
-  // Every wall's block [w · n, (w + 1) · n) of the plane-wall state, in place.
-  std::vector<bool> done;
+  // The arrays below are each permuted in place by one thread, several at a time (run_each),
+  // once every renumbering is known.
+  std::vector<std::function<void()>> jobs;
+  const auto permute = [&](auto span, const auto& old_of) {
+    jobs.emplace_back([span, &old_of] {
+      thread_local std::vector<bool> done;
+      permute_in_place(span, old_of, done);
+    });
+  };
+  // Every wall's block [w · n, (w + 1) · n) of the plane-wall state.
   const auto old_sphere = [&](std::size_t s) { return order.old_of_new[s]; };
   for (std::size_t w = 0; w < world_.walls.size(); ++w) {
-    permute_in_place(std::span(state_.wall_touching).subspan(w * n, n), old_sphere, done);
-    permute_in_place(std::span(state_.wall_springs.shear).subspan(w * n, n), old_sphere, done);
+    permute(std::span(state_.wall_touching).subspan(w * n, n), old_sphere);
+    permute(std::span(state_.wall_springs.shear).subspan(w * n, n), old_sphere);
     if (state_.wall_springs.keeps_rolling)
-      permute_in_place(std::span(state_.wall_springs.rolling).subspan(w * n, n), old_sphere, done);
+      permute(std::span(state_.wall_springs.rolling).subspan(w * n, n), old_sphere);
   }
 
   // The pair list in the new numbering, for the merge of the rebuild that follows: a pair
@@ -45,18 +55,20 @@ void Solver::sort_particles() {
   std::vector<std::uint32_t>().swap(list_.in_start);
   std::vector<std::uint32_t>().swap(list_.share_slot);
   std::vector<Vec3>().swap(list_.x_at_build);
+  struct Entry {
+    std::uint32_t partner;
+    std::uint32_t pair;  // in the old list
+    bool swapped;
+  };
+  std::vector<Entry> entry;
+  const auto old_pair = [&](std::size_t s) { return entry[s].pair; };
   if (!list_.row_start.empty()) {
-    struct Entry {
-      std::uint32_t partner;
-      std::uint32_t pair;  // in the old list
-      bool swapped;
-    };
     std::vector<std::uint32_t> start(n + 1, 0);
     for (std::size_t i = 0; i < n; ++i)
       for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k)
         ++start[std::min(new_of_old[i], new_of_old[list_.partner[k]]) + 1];
     for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
-    std::vector<Entry> entry(list_.pair_count());
+    entry.resize(list_.pair_count());
     {
       std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
       for (std::size_t i = 0; i < n; ++i)
@@ -65,28 +77,25 @@ void Solver::sort_particles() {
           entry[next[std::min(a, b)]++] = {std::max(a, b), k, a > b};
         }
     }
-    for (std::size_t i = 0; i < n; ++i)
+    const std::ptrdiff_t n_signed = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static) num_threads(threads_for(n))
+    for (std::ptrdiff_t i = 0; i < n_signed; ++i)
       std::sort(entry.begin() + start[i], entry.begin() + start[i + 1],
                 [](const Entry& x, const Entry& y) { return x.partner < y.partner; });
     list_.row_start = std::move(start);
     for (std::size_t s = 0; s < entry.size(); ++s) list_.partner[s] = entry[s].partner;
-    const auto old_pair = [&](std::size_t s) { return entry[s].pair; };
     ContactSprings& springs = state_.pair_springs;
-    permute_in_place(std::span(springs.shear), old_pair, done);
-    permute_in_place(std::span(springs.rolling), old_pair, done);  // empty without a spring
-    permute_in_place(std::span(state_.pair_touching), old_pair, done);
-    for (std::size_t s = 0; s < entry.size(); ++s)
-      if (entry[s].swapped) {
-        const ContactHistory h = springs.get(s);
-        springs.set(s, ContactHistory{-h.shear, -h.rolling});
-      }
+    permute(std::span(springs.shear), old_pair);
+    permute(std::span(springs.rolling), old_pair);  // empty without a spring
+    permute(std::span(state_.pair_touching), old_pair);
   }
 
   // Mesh candidates: each sphere's row moves with it (rows stay sorted by triangle), a
   // permutation of the candidates applied in place.
+  std::vector<std::uint32_t> old_candidate;  // of each new candidate
+  const auto old_candidate_of = [&](std::size_t s) { return old_candidate[s]; };
   if (!state_.mesh_candidates.row_start.empty()) {
     MeshCandidates& c = state_.mesh_candidates;
-    std::vector<std::uint32_t> old_candidate;  // of each new candidate
     old_candidate.reserve(c.size());
     std::vector<std::uint32_t> row_start(1, 0);
     row_start.reserve(n + 1);
@@ -97,14 +106,20 @@ void Solver::sort_particles() {
       row_start.push_back(static_cast<std::uint32_t>(old_candidate.size()));
     }
     c.row_start = std::move(row_start);
-    const auto old_of = [&](std::size_t s) { return old_candidate[s]; };
-    permute_in_place(std::span(c.ref), old_of, done);
-    permute_in_place(std::span(state_.mesh_springs.shear), old_of, done);
-    permute_in_place(std::span(state_.mesh_springs.rolling), old_of, done);
-    permute_in_place(std::span(state_.mesh_touching), old_of, done);
-    permute_in_place(std::span(state_.mesh_x_at_build), old_sphere, done);
-    index_candidates_by_triangle();
+    permute(std::span(c.ref), old_candidate_of);
+    permute(std::span(state_.mesh_springs.shear), old_candidate_of);
+    permute(std::span(state_.mesh_springs.rolling), old_candidate_of);
+    permute(std::span(state_.mesh_touching), old_candidate_of);
+    permute(std::span(state_.mesh_x_at_build), old_sphere);
   }
+  run_each(jobs, threads_for(n));
+  // A pair whose ends swapped is seen from the other sphere (see above).
+  for (std::size_t s = 0; s < entry.size(); ++s)
+    if (entry[s].swapped) {
+      const ContactHistory h = state_.pair_springs.get(s);
+      state_.pair_springs.set(s, ContactHistory{-h.shear, -h.rolling});
+    }
+  if (!state_.mesh_candidates.row_start.empty()) index_candidates_by_triangle();
 }
 
 }  // namespace chutewear

@@ -6,6 +6,7 @@
 #include <limits>
 #include <utility>
 
+#include "dem/parallel.hpp"
 #include "dem/permute_in_place.hpp"
 
 namespace chutewear {
@@ -100,34 +101,26 @@ SphereOrder morton_order(const Particles& p, const Bodies& b, double cell) {
 }
 
 void apply_order(const SphereOrder& o, Particles& p, Bodies& b) {
-  gather(p.id, o.old_of_new);
-  gather(p.x, o.old_of_new);
-  gather(p.v, o.old_of_new);
-  gather(p.omega, o.old_of_new);
-  gather(p.force, o.old_of_new);
-  gather(p.torque, o.old_of_new);
-  gather(p.radius, o.old_of_new);
-  gather(p.mass, o.old_of_new);
-  gather(p.inv_mass, o.old_of_new);
-  gather(p.inv_inertia, o.old_of_new);
-  gather(p.material, o.old_of_new);
-  gather(p.body, o.old_of_new);
+  std::vector<std::function<void()>> jobs;
+  const auto by = [&](auto& v, const std::vector<std::uint32_t>& old_of_new) {
+    jobs.emplace_back([&v, &old_of_new] { gather(v, old_of_new); });
+  };
+  for (auto* v : {&p.x, &p.v, &p.omega, &p.force, &p.torque}) by(*v, o.old_of_new);
+  for (auto* v : {&p.radius, &p.mass, &p.inv_mass, &p.inv_inertia}) by(*v, o.old_of_new);
+  by(p.id, o.old_of_new);
+  by(p.material, o.old_of_new);
+  by(p.body, o.old_of_new);
+  if (b.size() > 0) {
+    for (auto* v : {&b.x, &b.v, &b.angular_momentum, &b.omega, &b.force, &b.torque, &b.inv_inertia})
+      by(*v, o.old_body_of_new);
+    for (auto* v : {&b.first, &b.count, &b.template_index}) by(*v, o.old_body_of_new);
+    by(b.id, o.old_body_of_new);
+    by(b.q, o.old_body_of_new);
+    by(b.mass, o.old_body_of_new);
+  }
+  run_each(jobs, threads_for(p.size()));
   for (std::uint32_t& body : p.body)
     if (body != kFreeBody) body = o.new_body_of_old[body];
-  if (b.size() == 0) return;
-  gather(b.id, o.old_body_of_new);
-  gather(b.x, o.old_body_of_new);
-  gather(b.v, o.old_body_of_new);
-  gather(b.q, o.old_body_of_new);
-  gather(b.angular_momentum, o.old_body_of_new);
-  gather(b.omega, o.old_body_of_new);
-  gather(b.force, o.old_body_of_new);
-  gather(b.torque, o.old_body_of_new);
-  gather(b.mass, o.old_body_of_new);
-  gather(b.inv_inertia, o.old_body_of_new);
-  gather(b.first, o.old_body_of_new);
-  gather(b.count, o.old_body_of_new);
-  gather(b.template_index, o.old_body_of_new);
   for (std::uint32_t& f : b.first) f = o.new_of_old[f];
 }
 
