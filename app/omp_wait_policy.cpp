@@ -32,22 +32,20 @@ int requested_threads(char** argv, int cores) {
   return cores;
 }
 
-// The load average over the last minute (runnable processes), or a full machine when it cannot
-// be read.
-double load_last_minute(int cores) {
-  double load = cores;
+// The load the run starts into: the load average over the last minute, or the processes
+// runnable right now besides this one when more (a busy process started seconds ago is not in
+// the average yet); a full machine when /proc/loadavg cannot be read.
+double load_at_start(int cores) {
+  double average = cores;
+  int runnable = 0;
   if (std::FILE* f = std::fopen("/proc/loadavg", "r")) {
-    if (std::fscanf(f, "%lf", &load) != 1) load = cores;
+    if (std::fscanf(f, "%lf %*f %*f %d/", &average, &runnable) < 1) average = cores;
     std::fclose(f);
   }
-  return load;
+  return std::max(average, static_cast<double>(runnable - 1));
 }
 
 }  // namespace
-
-int spin_count_for(double load, int threads, int cores) {
-  return load + threads <= cores + 0.5 ? kIdleSpinCount : 0;
-}
 
 void ensure_wait_policy(char** argv) {
   // Chosen by this very process before it executed itself again (execv keeps the pid); a
@@ -55,10 +53,11 @@ void ensure_wait_policy(char** argv) {
   const std::string me = std::to_string(getpid());
   if (const char* chosen = std::getenv("CHUTEWEAR_WAIT_CHOSEN_BY"); chosen && me == chosen) return;
   const bool ours = std::getenv("CHUTEWEAR_WAIT_CHOSEN_BY") != nullptr;
-  if (!ours && (std::getenv("OMP_WAIT_POLICY") != nullptr || std::getenv("GOMP_SPINCOUNT") != nullptr))
+  if (!ours &&
+      (std::getenv("OMP_WAIT_POLICY") != nullptr || std::getenv("GOMP_SPINCOUNT") != nullptr))
     return;  // the user's own choice
   const int cores = available_cores();
-  const int spin = spin_count_for(load_last_minute(cores), requested_threads(argv, cores), cores);
+  const int spin = wait_spin_count(load_at_start(cores), requested_threads(argv, cores), cores);
   if (setenv("OMP_WAIT_POLICY", "PASSIVE", 1) != 0 ||
       setenv("GOMP_SPINCOUNT", std::to_string(spin).c_str(), 1) != 0 ||
       setenv("CHUTEWEAR_WAIT_CHOSEN_BY", me.c_str(), 1) != 0)
