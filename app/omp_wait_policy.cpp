@@ -32,17 +32,23 @@ int requested_threads(char** argv, int cores) {
   return cores;
 }
 
-// The load the run starts into: the load average over the last minute, or the processes
-// runnable right now besides this one when more (a busy process started seconds ago is not in
-// the average yet); a full machine when /proc/loadavg cannot be read.
+// The processes runnable besides this one as the run starts: the mean of a few looks at
+// /proc/loadavg's count of runnable tasks, 2 ms apart. Not the load average: that still counts,
+// for a minute, the runs a benchmark or a sweep made just before this one. A full machine when
+// /proc/loadavg cannot be read.
 double load_at_start(int cores) {
-  double average = cores;
-  int runnable = 0;
-  if (std::FILE* f = std::fopen("/proc/loadavg", "r")) {
-    if (std::fscanf(f, "%lf %*f %*f %d/", &average, &runnable) < 1) average = cores;
-    std::fclose(f);
+  constexpr int kLooks = 5;
+  double sum = 0.0;
+  for (int look = 0; look < kLooks; ++look) {
+    if (look > 0) usleep(2000);
+    int runnable = cores + 1;
+    if (std::FILE* f = std::fopen("/proc/loadavg", "r")) {
+      if (std::fscanf(f, "%*f %*f %*f %d/", &runnable) != 1) runnable = cores + 1;
+      std::fclose(f);
+    }
+    sum += std::max(0, runnable - 1);
   }
-  return std::max(average, static_cast<double>(runnable - 1));
+  return sum / kLooks;
 }
 
 }  // namespace
@@ -57,7 +63,9 @@ void ensure_wait_policy(char** argv) {
       (std::getenv("OMP_WAIT_POLICY") != nullptr || std::getenv("GOMP_SPINCOUNT") != nullptr))
     return;  // the user's own choice
   const int cores = available_cores();
-  const int spin = wait_spin_count(load_at_start(cores), requested_threads(argv, cores), cores);
+  const int threads = requested_threads(argv, cores);
+  // One thread never waits at a barrier: no need to look at the load.
+  const int spin = threads < 2 ? 0 : wait_spin_count(load_at_start(cores), threads, cores);
   if (setenv("OMP_WAIT_POLICY", "PASSIVE", 1) != 0 ||
       setenv("GOMP_SPINCOUNT", std::to_string(spin).c_str(), 1) != 0 ||
       setenv("CHUTEWEAR_WAIT_CHOSEN_BY", me.c_str(), 1) != 0)

@@ -65,8 +65,8 @@ class Threads(unittest.TestCase):
         """libgomp spins at every barrier unless told otherwise, which made 2 threads 2-7x
         slower than 1 beside a busy process (item 3); sleeping at once costs a wake-up per
         barrier on an idle machine. The program waits passively with a spin of 2000 when every
-        thread has a free core at its start (load + threads <= cores + 0.5), without
-        one otherwise: libgomp reports the spin count it uses under OMP_DISPLAY_ENV=verbose
+        thread has a free core at its start (processes runnable + threads <= cores + 0.5),
+        without one otherwise: libgomp reports the spin count it uses under OMP_DISPLAY_ENV=verbose
         (300000 by default). A user's own setting is kept; a child of a run (a sweep's case)
         chooses anew."""
         def spin_count(cpus=None, threads=None, **env):
@@ -84,9 +84,9 @@ class Threads(unittest.TestCase):
         with tempfile.TemporaryDirectory() as d:
             # One core for two threads: never a free core each.
             self.assertEqual(spin_count(cpus=str(min(os.sched_getaffinity(0))), threads=2), "0")
-            # Every core for one thread: the spin of dem/parallel.hpp's wait_spin_count (its
-            # unit test) or none, by the load at the start.
-            self.assertIn(spin_count(threads=1), ("0", "2000"))
+            # One thread never waits at a barrier. (When two or more spin: dem/parallel.hpp's
+            # wait_spin_count, with its unit test.)
+            self.assertEqual(spin_count(threads=1), "0")
             self.assertEqual(spin_count(OMP_WAIT_POLICY="ACTIVE"), "30000000000")
             self.assertEqual(spin_count(GOMP_SPINCOUNT="10000"), "10000")
             # Inherited from a parent run's choice (another pid): chosen anew.
