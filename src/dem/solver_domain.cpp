@@ -165,13 +165,24 @@ void lay_out(std::vector<Slot>& slots, const Kept& kept, const Received& in, boo
     }
   }
 
-  const auto index_of = [&](std::uint64_t k) -> std::int64_t {
-    const auto it = std::lower_bound(dom.key.begin(), dom.key.end(), k);
-    return it != dom.key.end() && *it == k ? it - dom.key.begin() : -1;
-  };
-  // The new slot of each kept sphere (a partner of a kept row), −1 where it went.
-  std::vector<std::int64_t> slot_of_kept(n_kept);
-  for (std::size_t j = 0; j < n_kept; ++j) slot_of_kept[j] = index_of(kept.key[j]);
+  // The new slot of each kept sphere (a partner of a kept row), −1 where it went: their keys in
+  // key order (so already, but after a Morton sort) merged with the new ones.
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> by_key(n_kept);
+  for (std::size_t j = 0; j < n_kept; ++j) by_key[j] = {kept.key[j], static_cast<std::uint32_t>(j)};
+  if (!std::is_sorted(by_key.begin(), by_key.end())) std::sort(by_key.begin(), by_key.end());
+  std::vector<std::int64_t> slot_of_kept(n_kept, -1);
+  for (std::size_t j = 0, k = 0; j < n_kept; ++j) {
+    while (k < m && dom.key[k] < by_key[j].first) ++k;
+    if (k < m && dom.key[k] == by_key[j].first)
+      slot_of_kept[by_key[j].second] = static_cast<std::int64_t>(k);
+  }
+  // The new slot of each received pair's partner, −1 where it is not here.
+  std::vector<std::int64_t> slot_of_partner(in.pairs.size());
+  for (std::size_t e = 0; e < in.pairs.size(); ++e) {
+    const auto it = std::lower_bound(dom.key.begin(), dom.key.end(), in.pairs[e].partner);
+    slot_of_partner[e] =
+        it != dom.key.end() && *it == in.pairs[e].partner ? it - dom.key.begin() : -1;
+  }
   // The pairs (i < j) of the new rows: counted per row, placed, then each row sorted by partner
   // (a pair is in one record only, so the rows are those of a sort of all pairs).
   struct LocalPair {
@@ -196,7 +207,7 @@ void lay_out(std::vector<Slot>& slots, const Kept& kept, const Received& in, boo
           add(slot_of_kept[kept.list.partner[e]], kept.pair_touching[e], kept.pair_springs.get(e));
       } else {
         for (std::uint32_t e = in.pair_start[t.from]; e < in.pair_start[t.from + 1]; ++e)
-          add(index_of(in.pairs[e].partner), in.pairs[e].touching, in.pairs[e].springs);
+          add(slot_of_partner[e], in.pairs[e].touching, in.pairs[e].springs);
       }
     }
   };
