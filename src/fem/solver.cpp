@@ -8,12 +8,25 @@
 
 #ifdef CHUTEWEAR_HAVE_CHOLMOD
 #include <cholmod.h>
+#include <omp.h>
 #endif
 
 #include <chrono>
 #include <cmath>
 #include <numeric>
 #include <sstream>
+
+#ifdef CHUTEWEAR_HAVE_CHOLMOD
+// OpenBLAS, the BLAS that CHOLMOD's supernodal kernels call on Debian, splits a kernel over as
+// many threads as the process may use cores, and the split moves the last digits of the factor
+// and of the solutions: the FEM's answer (and a coupled chute's DEM, which it moves) would depend
+// on the machine and on how mpirun binds the ranks to cores. CHOLMOD works with one BLAS thread,
+// as docs/performance-fem.md measures it. Weak: with another BLAS they are absent.
+extern "C" {
+void openblas_set_num_threads(int) __attribute__((weak));
+int openblas_get_num_threads() __attribute__((weak));
+}
+#endif
 
 namespace chutewear::fem {
 namespace {
@@ -147,9 +160,34 @@ class LdltFactorisation final : public StaticSolver::Factorisation {
 };
 
 #ifdef CHUTEWEAR_HAVE_CHOLMOD
+// One OpenBLAS thread while it lives; OpenBLAS's OpenMP build also sets OpenMP's thread count,
+// which is put back.
+class OneBlasThread {
+ public:
+  OneBlasThread() {
+    if (openblas_set_num_threads == nullptr || openblas_get_num_threads == nullptr) return;
+    before_ = openblas_get_num_threads();
+    set(1);
+  }
+  ~OneBlasThread() {
+    if (before_ > 0) set(before_);
+  }
+  OneBlasThread(const OneBlasThread&) = delete;
+  OneBlasThread& operator=(const OneBlasThread&) = delete;
+
+ private:
+  static void set(int threads) {
+    const int omp = omp_get_max_threads();
+    openblas_set_num_threads(threads);
+    omp_set_num_threads(omp);
+  }
+  int before_ = 0;
+};
+
 class CholmodFactorisation final : public StaticSolver::Factorisation {
  public:
   CholmodFactorisation(SparseMatrix& a, SolverReport& report) {
+    const OneBlasThread one;
     cholmod_common& common_ = h_.common;
     cholmod_factor*& factor_ = h_.factor;
     common_.print = 0;  // errors are reported through exceptions, not stderr
@@ -177,6 +215,7 @@ class CholmodFactorisation final : public StaticSolver::Factorisation {
   }
 
   Eigen::VectorXd solve(const Eigen::VectorXd& b) override {
+    const OneBlasThread one;
     Eigen::VectorXd rhs = b;
     cholmod_dense view{};
     view.nrow = view.d = view.nzmax = static_cast<size_t>(rhs.size());
