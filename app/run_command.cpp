@@ -85,7 +85,10 @@ int run_decomposed_command(const RunArgs& args) {
                    summary["status"] == "interrupted" ? "interrupted" : "done",
                    static_cast<unsigned long long>(summary["steps"].get<std::uint64_t>()),
                    summary["wall_time"]["value"].get<double>(), out_dir.c_str());
-    return g_stop_requested.load() ? 130 : 0;
+    if (g_stop_requested.load()) return 130;
+    // The chute's report, as after a serial run: rank 0 alone writes it.
+    if (root && c.chute && !args.no_report) return run_report_command(out_dir, "", args.quiet);
+    return 0;
   } catch (const InputError& e) {
     if (root) std::cerr << "error: " << e.what() << '\n';
     return 2;

@@ -21,6 +21,7 @@
 #include "run/decomposed_checkpoint.hpp"
 #include "run/liner_life.hpp"
 #include "run/particle_sources.hpp"
+#include "run/steady_wear_check.hpp"
 
 namespace chutewear {
 
@@ -59,11 +60,6 @@ void check_resumable(const std::string& path, std::uint64_t fingerprint, double 
 
 namespace {
 
-// A steady wear rate needs at least this much of the window [s] (kMinBatches batches of a few
-// timeseries rows), and is checked for this often [s] after that.
-constexpr double kMinSteadyWindow = 0.3;
-constexpr double kSteadyCheckEvery = 0.1;
-
 // Particles whose sphere reaches into a mesh triangle at t = 0 (candidates with zero skin).
 std::size_t particles_touching_meshes(const World& world) {
   if (world.meshes.empty() || world.particles.size() == 0) return 0;
@@ -74,6 +70,25 @@ std::size_t particles_touching_meshes(const World& world) {
     n += near.row_start[i + 1] > near.row_start[i];
   return n;
 }
+
+}  // namespace
+
+void warn_of_start_overlaps(const Case& c, Diagnostics& diag) {
+  const OverlapReport overlaps = find_overlaps(c.world.particles);
+  if (overlaps.pairs > 0) {
+    std::ostringstream msg;
+    msg << c.file << ": " << overlaps.pairs << " pairs of particles overlap at the start (deepest "
+        << 100.0 * overlaps.max_relative
+        << " % of the smaller radius); they will push apart at the first step";
+    diag.warn(msg.str());
+  }
+  if (const std::size_t n = particles_touching_meshes(c.world); n > 0)
+    diag.warn(c.file + ": " + std::to_string(n) +
+              " particles overlap a mesh wall at the start; they will be pushed out at the "
+              "first step");
+}
+
+namespace {
 
 // Reads the checkpoint of `dir` after checking it belongs to this case.
 Checkpoint load_for_resume(const std::string& dir, Case& c, double dt) {
@@ -157,20 +172,7 @@ nlohmann::json run_in_folder(Case& c, const RunOptions& options, Diagnostics& di
 
   std::optional<Checkpoint> resumed;
   if (options.resume) resumed = load_for_resume(options.out_dir, c, dt);
-  if (!resumed) {
-    const OverlapReport overlaps = find_overlaps(c.world.particles);
-    if (overlaps.pairs > 0) {
-      std::ostringstream msg;
-      msg << c.file << ": " << overlaps.pairs
-          << " pairs of particles overlap at the start (deepest " << 100.0 * overlaps.max_relative
-          << " % of the smaller radius); they will push apart at the first step";
-      diag.warn(msg.str());
-    }
-    if (const std::size_t n = particles_touching_meshes(c.world); n > 0)
-      diag.warn(c.file + ": " + std::to_string(n) +
-                " particles overlap a mesh wall at the start; they will be pushed out at the "
-                "first step");
-  }
+  if (!resumed) warn_of_start_overlaps(c, diag);
   RunState run;
   ParticleSources sources(c);
   if (resumed) {
@@ -230,15 +232,9 @@ nlohmann::json run_in_folder(Case& c, const RunOptions& options, Diagnostics& di
   // times from steady_from + kMinSteadyWindow (the same checks after a resume), at the end of
   // an accepted coupling interval or after a timeseries row.
   bool stopped_steady = false, stopped_worn_through = false;
-  const bool stop_when_steady = c.chute && c.chute->steady_error > 0.0;
-  const double first_steady_check = stop_when_steady ? wear_fit_start(c) + kMinSteadyWindow : 0.0;
-  std::uint64_t steady_checks = 0;
+  SteadyWearCheck steady_check(c, dt);
   auto steady_now = [&](double time) {
-    if (!stop_when_steady) return false;
-    const double next = first_steady_check + static_cast<double>(steady_checks) * kSteadyCheckEvery;
-    if (time < next - 0.5 * dt) return false;
-    steady_checks = 1 + static_cast<std::uint64_t>(
-                            std::floor((time + 0.5 * dt - first_steady_check) / kSteadyCheckEvery));
+    if (!steady_check.due(time)) return false;
     run.out->flush();
     return fit_chute_wear_rate(c, options.out_dir).steady;
   };

@@ -52,6 +52,10 @@ TimeStepChoice choose_time_step(const Case& c, Diagnostics& diag);
 void check_resumable(const std::string& path, std::uint64_t fingerprint, double checkpoint_dt,
                      std::uint64_t particles, const Case& c, double dt);
 
+/// Warns, naming the case file, of the particles of a fresh run that overlap each other or a
+/// mesh wall at the start.
+void warn_of_start_overlaps(const Case& c, Diagnostics& diag);
+
 /// Runs the case to its end time (or until stopped) and returns the summary it wrote.
 nlohmann::json run_case(Case& c, const RunOptions& options, Diagnostics& diag);
 

@@ -51,8 +51,14 @@ ChuteCoupling::ChuteCoupling(const Case& c, double dt, const std::string& out_di
       std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(settings_.interval / dt)));
 }
 
-void ChuteCoupling::open_outputs(const CouplingState& state, bool resume) {
+void ChuteCoupling::continue_from(const CouplingState& state) {
   state_ = state;
+  last_solution_ = state.ramp_to;
+}
+
+void ChuteCoupling::open_outputs(const CouplingState& state, bool resume) {
+  continue_from(state);
+  writes_ = true;
   fem_pvd_ = PvdSeries(out_dir_ + "/fem.pvd", state.fem_frames);
   const std::string path = out_dir_ + "/coupling.csv";
   if (resume) {
@@ -64,7 +70,6 @@ void ChuteCoupling::open_outputs(const CouplingState& state, bool resume) {
   }
   if (!csv_) throw RunError(path + ": cannot open for writing");
   csv_.flush();
-  last_solution_ = state.ramp_to;
 }
 
 bool ChuteCoupling::pass_ends(const Solver& solver, std::uint64_t total_steps) const {
@@ -150,6 +155,8 @@ bool ChuteCoupling::end_pass(const Solver& solver, Diagnostics& diag, bool last)
   state_.max_von_mises = std::max(state_.max_von_mises, s.extremes.von_mises.value);
   last_displacement_ = s.extremes.displacement.value;
   last_von_mises_ = s.extremes.von_mises.value;
+  last_solution_ = u;
+  if (!writes_) return true;
   std::ostringstream row;  // one write, flushed: a killed run leaves whole rows only
   row << std::setprecision(10) << state_.interval << ',' << solver.step_count() << ','
       << state_.ramp_t0 << ',' << solver.time() << ',' << state_.iteration << ','
@@ -158,7 +165,6 @@ bool ChuteCoupling::end_pass(const Solver& solver, Diagnostics& diag, bool last)
       << s.extremes.von_mises.value << ',' << change << '\n';
   csv_ << row.str() << std::flush;
   if (state_.interval % frame_every_ == 0 || last) write_fem_frame(solver.time(), s);
-  last_solution_ = u;
   return true;
 }
 
@@ -172,7 +178,7 @@ void ChuteCoupling::solve_run_average(const Solver& solver) {
   const ChuteFemSolution s = fem_->solve(mean_triangle_forces(solver, {}, solver.time()));
   state_.max_displacement = s.extremes.displacement.value;
   state_.max_von_mises = s.extremes.von_mises.value;
-  write_fem_frame(solver.time(), s);
+  if (writes_) write_fem_frame(solver.time(), s);
 }
 
 void ChuteCoupling::thin_liner(std::span<const double> vertex_depth) {

@@ -32,6 +32,9 @@ class ChuteCoupling {
   /// Starts fem.pvd and coupling.csv in the output folder, or (`resume`) continues them from
   /// `state`, dropping the coupling.csv rows written after it.
   void open_outputs(const CouplingState& state, bool resume);
+  /// Continues from `state` without files: the other ranks of a decomposed run, which solve the
+  /// FEM alike (from the same reduced loads) but leave the outputs to rank 0.
+  void continue_from(const CouplingState& state);
 
   /// Steps of DEM per coupling interval.
   std::uint64_t interval_steps() const { return interval_steps_; }
@@ -56,8 +59,9 @@ class ChuteCoupling {
   /// (two-way only; call after begin_interval, next_iteration or a restore).
   void start_pass(Solver& solver, World& world) const;
   /// Ends a pass: solves the FEM under the pass's mean loads. Returns true when the pass is
-  /// accepted (one-way, converged, or out of iterations: then warns), writing the coupling.csv
-  /// row and, on the case's frame schedule and at the `last` interval, the FEM frame; false when
+  /// accepted (one-way, converged, or out of iterations: then warns), writing (after
+  /// open_outputs) the coupling.csv row and, on the case's frame schedule and at the `last`
+  /// interval, the FEM frame; false when
   /// the interval must be rerun with next_iteration().
   bool end_pass(const Solver& solver, Diagnostics& diag, bool last);
   /// After a rejected pass and the caller's restore: the next pass with the relaxed guess.
@@ -97,6 +101,7 @@ class ChuteCoupling {
   double last_displacement_ = 0.0, last_von_mises_ = 0.0;  // of the latest accepted interval
   PvdSeries fem_pvd_;
   std::ofstream csv_;
+  bool writes_ = false;  // open_outputs was called: this process writes the files
 };
 
 }  // namespace chutewear

@@ -72,47 +72,69 @@ void refuse_if_any(RankComm& comm, const std::string& error) {
 
 }  // namespace
 
-void write_decomposed_checkpoint(RankComm& comm, const std::string& dir, const Case& c,
-                                 const Solver& solver, const DecomposedRunState& run,
-                                 std::uint64_t sequence) {
+DecomposedSnapshot take_decomposed_snapshot(RankComm& comm, const Case& c, Solver& solver,
+                                            const DecomposedRunState& run) {
+  solver.count_owned_contacts();
   Domain& domain = run.domain;
-  const RankCheckpoint mine{
+  DecomposedSnapshot out;
+  out.mine = RankCheckpoint{
       c.fingerprint,
       static_cast<std::uint32_t>(comm.size()),
       static_cast<std::uint32_t>(comm.rank()),
-      sequence,
+      0,
       static_cast<std::uint64_t>(std::count(domain.owned.begin(), domain.owned.end(), 1)),
       solver.owned_records()};
-  write_rank_checkpoint(
-      rank_checkpoint_path(dir, sequence, comm.rank()),
-      mine);  // Every rank's file is complete once all of them reach this reduction.
-  const std::vector<std::uint64_t> load = domain.owned_sphere_steps(solver.step_count());
+  Particles ids;
+  ids.next_id = run.local.next_id;
+  Bodies body_ids;
+  body_ids.next_id = run.local_bodies.next_id;
+  out.manifest = CheckpointManifest{static_cast<std::uint32_t>(comm.size()),
+                                    0,
+                                    domain.global_particles(),
+                                    domain.grid(),
+                                    domain.owned_sphere_steps(solver.step_count()),
+                                    Checkpoint{c.fingerprint,
+                                               solver.settings().dt,
+                                               std::move(ids),
+                                               std::move(body_ids),
+                                               shared_state(solver.state()),
+                                               {},
+                                               run.sources,
+                                               run.frames_written,
+                                               run.rows_written,
+                                               run.pvd_frames,
+                                               run.coupling}};
+  return out;
+}
+
+void write_decomposed_snapshot(RankComm& comm, const std::string& dir, DecomposedSnapshot& snapshot,
+                               std::uint64_t sequence) {
+  snapshot.mine.sequence = snapshot.manifest.sequence = sequence;
+  write_rank_checkpoint(rank_checkpoint_path(dir, sequence, comm.rank()), snapshot.mine);
+  // Every rank's file is complete once all of them reach this reduction.
+  comm.any(false);
   if (comm.rank() == 0) {
-    Particles ids;
-    ids.next_id = run.local.next_id;
-    Bodies body_ids;
-    body_ids.next_id = run.local_bodies.next_id;
-    const Checkpoint shared{c.fingerprint,
-                            solver.settings().dt,
-                            std::move(ids),
-                            std::move(body_ids),
-                            shared_state(solver.state()),
-                            {},
-                            run.sources,
-                            run.frames_written,
-                            run.rows_written,
-                            run.pvd_frames,
-                            CouplingState{}};
-    write_checkpoint_manifest(
-        manifest_path(dir),
-        CheckpointManifest{static_cast<std::uint32_t>(comm.size()), sequence,
-                           domain.global_particles(), domain.grid(), load, shared});
+    write_checkpoint_manifest(manifest_path(dir), snapshot.manifest);
     // A serial checkpoint that this run resumed from is older: a later resume takes the set.
     std::error_code ec;
     std::filesystem::remove(checkpoint_path(dir), ec);
   }
   // No rank writes the next set (into the other slot) before the manifest names this one.
   comm.any(false);
+}
+
+void write_decomposed_checkpoint(RankComm& comm, const std::string& dir, const Case& c,
+                                 Solver& solver, const DecomposedRunState& run,
+                                 std::uint64_t sequence) {
+  DecomposedSnapshot now = take_decomposed_snapshot(comm, c, solver, run);
+  write_decomposed_snapshot(comm, dir, now, sequence);
+}
+
+DecomposedResume snapshot_as_resume(RankComm& comm, const DecomposedSnapshot& snapshot) {
+  DecomposedResume out;
+  out.manifest = snapshot.manifest;
+  out.records.push_back(comm.all_gather(snapshot.mine.records));
+  return out;
 }
 
 DecomposedResume serial_as_set(const Checkpoint& ck, const Case& c) {
@@ -138,7 +160,7 @@ DecomposedResume serial_as_set(const Checkpoint& ck, const Case& c) {
                                    ck.frames_written,
                                    ck.rows_written,
                                    ck.pvd_frames,
-                                   CouplingState{}};
+                                   ck.coupling};
   out.manifest.shared.particles.next_id = ck.particles.next_id;
   out.manifest.shared.bodies.next_id = ck.bodies.next_id;
   out.records.push_back(solver.owned_records());

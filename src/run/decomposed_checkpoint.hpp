@@ -27,14 +27,32 @@ struct DecomposedRunState {
   std::uint64_t frames_written = 0, rows_written = 0;
   const PvdSeries::Frames& pvd_frames;  ///< rank 0's listing (empty elsewhere)
   Domain& domain;  ///< this rank's owned spheres, the grid, the load, the global count
+  const CouplingState& coupling;  ///< the coupled chute's (every rank holds it alike)
 };
 
-/// Writes this rank's file of checkpoint `sequence` into `dir` and, once every rank's is
-/// complete, rank 0 the manifest naming the set (with the grid's cuts and every rank's load);
-/// returns when the manifest is written on every rank (collective). A failed write throws RunError
-/// (the caller ends every rank).
+/// A checkpoint set held in memory: this rank's file and the manifest, on every rank (what all
+/// ranks share; the .pvd listing is rank 0's). A coupled chute's interval start: it is what the
+/// run checkpoints, and every rank goes back to it when the interval is rerun.
+struct DecomposedSnapshot {
+  RankCheckpoint mine;
+  CheckpointManifest manifest;
+};
+
+/// This rank's part of the run's state now, as a checkpoint set (collective: the contact counts
+/// and the load are summed over the ranks).
+DecomposedSnapshot take_decomposed_snapshot(RankComm& comm, const Case& c, Solver& solver,
+                                            const DecomposedRunState& run);
+
+/// Writes `snapshot` as checkpoint `sequence` into `dir`: this rank's file and, once every
+/// rank's is complete, rank 0 the manifest naming the set (with the grid's cuts and every
+/// rank's load); returns when the manifest is written on every rank (collective). A failed
+/// write throws RunError (the caller ends every rank).
+void write_decomposed_snapshot(RankComm& comm, const std::string& dir, DecomposedSnapshot& snapshot,
+                               std::uint64_t sequence);
+
+/// Takes and writes a checkpoint of the run's state now (collective).
 void write_decomposed_checkpoint(RankComm& comm, const std::string& dir, const Case& c,
-                                 const Solver& solver, const DecomposedRunState& run,
+                                 Solver& solver, const DecomposedRunState& run,
                                  std::uint64_t sequence);
 
 /// A decomposed run's checkpoint as every rank reads it.
@@ -51,6 +69,10 @@ struct DecomposedResume {
 /// the set is missing, damaged or of another set.
 DecomposedResume load_decomposed_checkpoint(RankComm& comm, const std::string& dir, const Case& c,
                                             double dt);
+
+/// The set of a snapshot as every rank reads it for a resume (collective: every rank's spheres
+/// go to every rank, which keeps those it owns or holds as a ghost).
+DecomposedResume snapshot_as_resume(RankComm& comm, const DecomposedSnapshot& snapshot);
 
 /// A serial run's checkpoint as a set written by one rank: every sphere's record with the keys
 /// 0, 1, … of its storage order (the serial order is the decomposition's key order).

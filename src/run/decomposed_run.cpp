@@ -19,8 +19,11 @@
 #include "io/json_units.hpp"
 #include "io/output_folder.hpp"
 #include "io/run_outputs.hpp"
+#include "run/chute_answer.hpp"
+#include "run/chute_coupling.hpp"
 #include "run/decomposed_checkpoint.hpp"
 #include "run/particle_sources.hpp"
+#include "run/steady_wear_check.hpp"
 
 namespace chutewear {
 namespace {
@@ -96,8 +99,8 @@ void check_decomposable(const Case& c, int ranks, const int dims[3]) {
   const auto refuse = [&](const std::string& key, const std::string& what) {
     throw InputError(c.file + ": " + key + ": " + what + " not yet supported" + why);
   };
-  if (c.chute) refuse("chute", "the coupled chute is");
-  if (!c.outputs.trace_ids.empty()) refuse("outputs.trace", "traced particles are");
+  if (c.chute && c.chute->wear_evolution)
+    refuse("chute.wear_evolution", "the wear-evolving chute is");
   const std::optional<std::size_t> n = spheres_to_hold(c);
   if (n && *n < kMinSpheresPerRank * static_cast<std::size_t>(ranks)) {
     std::ostringstream msg;
@@ -136,6 +139,11 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
   check_decomposable(c, comm.size(), dims);
   const TimeStepChoice ts = choose_time_step(c, diag);
   const double dt = ts.dt;
+  // The chute FEM on every rank (docs/mpi.md, "The coupled chute"): built and checked before
+  // anything is written, as in a serial run; every rank refuses a bad chute alike.
+  std::optional<ChuteCoupling> coupling;
+  if (c.chute) coupling.emplace(c, dt, options.out_dir);
+  const bool coupled = c.chute && c.chute->mode != CouplingMode::none;
   c.world.wear.options.window_steps = std::max<std::uint64_t>(
       1, static_cast<std::uint64_t>(std::llround(c.wear.averaging_window / dt)));
   const std::uint64_t total_steps =
@@ -156,6 +164,7 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
   std::optional<DecomposedResume> resumed;
   if (options.resume) resumed = load_decomposed_checkpoint(comm, options.out_dir, c, dt);
   if (root) remove_temporaries(options.out_dir);  // of writes a killed run left
+  if (root && !resumed) warn_of_start_overlaps(c, diag);
 
   // Every rank read the whole case: the grid comes from it alike. A fresh run's rank 0 starts
   // owning every sphere and hands them out at the solver's first rebuild; a resumed run's
@@ -164,9 +173,13 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
   const std::uint64_t particles = c.world.particles.size();
   const bool same_ranks =
       resumed && resumed->manifest.ranks == static_cast<std::uint32_t>(comm.size());
-  Domain domain(comm, same_ranks ? resumed->manifest.grid : grid_of(c, dims), halo_of(c),
-                SolverSettings{}.sort_every, root && !resumed ? particles : 0,
-                resumed ? resumed->manifest.particles : particles);
+  // A coupled run's restore makes the domain and the solver anew in place: the references to them
+  // stay valid (C++20 [basic.life]/8).
+  std::optional<Domain> domain_storage;
+  domain_storage.emplace(comm, same_ranks ? resumed->manifest.grid : grid_of(c, dims), halo_of(c),
+                         SolverSettings{}.sort_every, root && !resumed ? particles : 0,
+                         resumed ? resumed->manifest.particles : particles);
+  Domain& domain = *domain_storage;
   World gathered;  // on rank 0: every sphere in the serial order, for the outputs
   std::optional<RunOutputs> out;
   if (root) {
@@ -190,35 +203,63 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
   std::optional<Solver> solver_storage;
   ParticleSources sources(c);
   std::uint64_t frames_written = 1, rows_written = 1, sequence = 0;
-  if (resumed) {
-    const Checkpoint& shared = resumed->manifest.shared;
+  // Takes up a set (read from the folder, or a coupling interval's start held in memory): this
+  // rank's spheres, the state all ranks share and, on rank 0, the outputs continued from it.
+  // `load`: this rank's owned sphere-steps so far.
+  const auto take_up = [&](const DecomposedResume& set, std::uint64_t load) {
+    const Checkpoint& shared = set.manifest.shared;
     c.world.particles.next_id = shared.particles.next_id;
     c.world.bodies.next_id = shared.bodies.next_id;
-    RankResume mine = resume_rank(c.world, domain, shared.solver, resumed->records);
-    // The load so far, unless it was shared among other ranks.
-    domain.resume_load(
-        same_ranks ? resumed->manifest.owned_sphere_steps[static_cast<std::size_t>(comm.rank())]
-                   : 0,
-        shared.solver.steps);
+    RankResume mine = resume_rank(c.world, domain, shared.solver, set.records);
+    domain.resume_load(load, shared.solver.steps);
     solver_storage.emplace(c.world, settings, std::move(mine.state), mine.neighbor_positions,
                            &domain);
     sources.restore(shared.sources);
     frames_written = shared.frames_written;
     rows_written = shared.rows_written;
+  };
+  if (resumed) {
+    // The load so far, unless it was shared among other ranks.
+    take_up(*resumed,
+            same_ranks ? resumed->manifest.owned_sphere_steps[static_cast<std::size_t>(comm.rank())]
+                       : 0);
     sequence = resumed->manifest.sequence;
-    resumed->records.clear();
   } else {
     solver_storage.emplace(c.world, settings, &domain);
     // The initial forces of the ghosts are their owners' (the owner has all their partners).
     domain.exchange_ghosts(c.world.particles, c.world.bodies);
   }
+  if (coupling) {
+    const CouplingState state = resumed ? resumed->manifest.shared.coupling : CouplingState{};
+    if (root)
+      coupling->open_outputs(state, resumed.has_value());
+    else
+      coupling->continue_from(state);
+  }
+  resumed.reset();
   Solver& solver = *solver_storage;
   const std::uint64_t first_step = solver.step_count();
   // Every output goes through here: the spheres to rank 0, and the contact counts.
   const auto gather = [&]() -> const World& {
     solver.count_owned_contacts();
     domain.gather_particles(c.world.particles, c.world.bodies, gathered.particles, gathered.bodies);
+    if (root && coupled) gathered.meshes = c.world.meshes;  // the chute as it is deformed now
     return gathered;
+  };
+  // The traced spheres from their owners to rank 0's trace.csv (collective).
+  std::vector<ParticleId> traced = c.outputs.trace_ids;
+  std::sort(traced.begin(), traced.end());
+  const auto trace = [&] {
+    if (traced.empty()) return;
+    const Particles& p = c.world.particles;
+    const std::vector<SphereState> spheres = domain.all_owned(
+        p, c.world.bodies,
+        [&](std::size_t i) { return std::binary_search(traced.begin(), traced.end(), p.id[i]); });
+    if (!root) return;
+    gathered.particles = Particles{};
+    // As free spheres: a row holds the sphere's own state only.
+    for (const SphereState& sphere : spheres) append_sphere(gathered.particles, sphere, kFreeBody);
+    out->write_trace(solver, gathered);
   };
   const auto due = [dt](double time, double interval, std::uint64_t written) {
     return time >= static_cast<double>(written) * interval - 0.5 * dt;
@@ -228,27 +269,76 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
       1 + static_cast<std::uint64_t>(
               std::floor((solver.time() + 0.5 * dt) / c.outputs.checkpoint_interval));
   const PvdSeries::Frames no_frames;
-  const auto checkpoint = [&] {
-    solver.count_owned_contacts();
-    if (root) out->flush();
-    write_decomposed_checkpoint(comm, options.out_dir, c, solver,
-                                {c.world.particles, c.world.bodies, sources.state(), frames_written,
-                                 rows_written, root ? out->frames() : no_frames, domain},
-                                ++sequence);
+  const CouplingState no_coupling;
+  const auto state_now = [&]() -> DecomposedRunState {
+    return {c.world.particles,
+            c.world.bodies,
+            sources.state(),
+            frames_written,
+            rows_written,
+            root ? out->frames() : no_frames,
+            domain,
+            coupling ? coupling->state() : no_coupling};
   };
-  if (!resumed) {
+  // A coupled run goes back to its interval's start when a pass is rejected, and checkpoints
+  // that start (a pass in progress is rerun after a resume), as the serial run does.
+  std::optional<DecomposedSnapshot> snapshot;
+  const auto take_snapshot = [&] {
+    snapshot = take_decomposed_snapshot(comm, c, solver, state_now());
+  };
+  const auto checkpoint = [&] {
+    if (root) out->flush();
+    if (coupling) coupling->flush();
+    if (coupled)
+      write_decomposed_snapshot(comm, options.out_dir, *snapshot, ++sequence);
+    else
+      write_decomposed_checkpoint(comm, options.out_dir, c, solver, state_now(), ++sequence);
+  };
+  // Back to the start of the interval, on the grid it had then, the load done since kept.
+  const auto restore = [&] {
+    const std::uint64_t load =
+        domain.owned_sphere_steps(solver.step_count())[static_cast<std::size_t>(comm.rank())];
+    const DecomposedResume set = snapshot_as_resume(comm, *snapshot);
+    solver_storage.reset();
+    domain_storage.emplace(comm, set.manifest.grid, halo_of(c), SolverSettings{}.sort_every, 0,
+                           set.manifest.particles);
+    take_up(set, load);
+    if (root) {
+      out.reset();
+      out.emplace(options.out_dir, c, set.manifest.shared);
+    }
+  };
+  if (!options.resume) {
     const World& w = gather();
     if (root) {
       out->write_frame(solver, w);
       out->write_timeseries_row(solver, w, sources.state());
     }
-    checkpoint();
+    trace();
+    if (coupled) coupling->begin_interval(solver);
   }
+  if (coupled) {
+    take_snapshot();
+    coupling->start_pass(solver, c.world);
+  }
+  if (!options.resume) checkpoint();
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   auto last_report = start, last_checkpoint = start;
   const auto wall_interval = std::chrono::duration<double>(options.checkpoint_wall_seconds);
-  bool interrupted = false;
+  bool interrupted = false, stopped_steady = false;
+  // A chute with a steady_error stops once its wear rate is steady: rank 0 fits it from the
+  // timeseries it wrote and every rank takes its word, at the same checks.
+  SteadyWearCheck steady_check(c, dt);
+  const auto steady_now = [&](double time) {
+    if (!steady_check.due(time)) return false;
+    bool steady = false;
+    if (root) {
+      out->flush();
+      steady = fit_chute_wear_rate(c, options.out_dir).steady;
+    }
+    return comm.any(steady);
+  };
   double particle_steps = 0.0;  // Σ particles over the steps run (the count may change)
   while (solver.step_count() < total_steps) {
     // One reduction: a stop asked on some rank, and rank 0's wall clock asking for a checkpoint.
@@ -263,10 +353,13 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
     particle_steps += static_cast<double>(domain.global_particles());
     solver.step();
     domain.exchange_ghosts(c.world.particles, c.world.bodies);
+    if (solver.step_count() % c.outputs.trace_every_steps == 0) trace();
+    bool row_written = false;
     if (due(solver.time(), c.outputs.timeseries_interval, rows_written)) {
       const World& w = gather();
       if (root) out->write_timeseries_row(solver, w, sources.state());
       ++rows_written;
+      row_written = true;
     }
     if (due(solver.time(), c.outputs.frame_interval, frames_written)) {
       const World& w = gather();
@@ -274,7 +367,33 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
       ++frames_written;
     }
     const auto now = Clock::now();
-    if (due(solver.time(), c.outputs.checkpoint_interval, checkpoints_written) || flags[1] > 0) {
+    if (coupled && coupling->pass_ends(solver, total_steps)) {
+      // Every rank solves the FEM under the same reduced loads: they accept or rerun alike.
+      if (!coupling->end_pass(solver, diag, solver.step_count() == total_steps)) {
+        restore();
+        coupling->next_iteration();
+        snapshot->manifest.shared.coupling = coupling->state();
+        coupling->start_pass(solver, c.world);
+        continue;
+      }
+      coupling->begin_interval(solver);
+      take_snapshot();
+      coupling->start_pass(solver, c.world);
+      if (steady_now(solver.time())) {
+        stopped_steady = true;
+        break;
+      }
+    }
+    if (c.chute && !coupled) coupling->mark_window_start(solver, 0.5 * dt);
+    if (!coupled && row_written && steady_now(solver.time())) {
+      stopped_steady = true;
+      break;
+    }
+    // A coupled run checkpoints only at an interval start (its snapshot is then current).
+    const bool at_snapshot =
+        !coupled || snapshot->manifest.shared.solver.steps == solver.step_count();
+    if (at_snapshot &&
+        (due(solver.time(), c.outputs.checkpoint_interval, checkpoints_written) || flags[1] > 0)) {
       checkpoints_written = 1 + static_cast<std::uint64_t>(std::floor(
                                     (solver.time() + 0.5 * dt) / c.outputs.checkpoint_interval));
       checkpoint();
@@ -297,9 +416,12 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
       if (root && frame) out->write_frame(solver, w);
       if (root && row) out->write_timeseries_row(solver, w, sources.state());
     }
+    if (root && c.chute && !coupled) coupling->solve_run_average(solver);
   }
-  // An interrupted run stops between scheduled outputs: its checkpoint is taken here, so a
-  // resumed run writes exactly the rows and frames an uninterrupted one would have.
+  // An interrupted run stops between scheduled outputs: its checkpoint is taken here (a coupled
+  // run's: the start of the interval in progress), so a resumed run writes exactly the rows and
+  // frames an uninterrupted one would have.
+  if (coupled && !interrupted) take_snapshot();
   checkpoint();
   const World& w = gather();
   const std::vector<std::uint64_t> owned_sphere_steps =
@@ -311,7 +433,9 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
     options.on_progress({solver.step_count(), total_steps, solver.time(), c.end_time, wall});
   nlohmann::json summary = {
       {"status", interrupted ? "interrupted" : "completed"},
-      {"stopped", interrupted ? "interrupted" : "end_time"},
+      {"stopped", interrupted      ? "interrupted"
+                  : stopped_steady ? "steady wear rate"
+                                   : "end_time"},
       {"case_file", c.file},
       {"inputs", c.echo},
       {"time_step", with_unit(dt, "s")},
@@ -333,6 +457,12 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
       {"particles", w.particles.size()},
       {"mass_balance", sources.summary(solver.time(), diag)},
   };
+  if (c.chute) {
+    coupling->flush();
+    summary["chute"] =
+        chute_answer(c, solver, options.out_dir, coupling->state(), stopped_steady, diag);
+    summary["coupling"] = coupling->summary();
+  }
   summary["warnings"] = diag.warnings();
   out->write_summary(summary);
   return summary;

@@ -10,7 +10,7 @@ find_program(DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED
 # cores with the tests CTest runs beside them (tests/CMakeLists.txt).
 set(cli_modules
   # module                   cost [s]
-  test_mpi                  390  # mpirun -np 2, 3, 4, resumes, sources: registered where CMake finds MPI
+  test_mpi                  430  # mpirun -np 2, 3, 4, resumes, sources, chute: registered where CMake finds MPI
   test_cli_throughput        90
   test_upscaling             60
   test_cli_transfer_chute    55

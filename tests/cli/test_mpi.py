@@ -52,9 +52,10 @@ def run_serial_and_decomposed(cls, case):
         cls.ranks[n] = (out, mpirun(n, "run", case, "--out", out, "--threads", "1", "--quiet"))
 
 
-def check_bitwise(test, serial_out, out, n, series, frames):
-    """The run in `out` over n ranks is the serial run in `serial_out`: the summary's figures,
-    timeseries.csv and each of `series` (`frames` frames) byte for byte."""
+def check_bitwise(test, serial_out, out, n, series, frames, keys=(), files=()):
+    """The run in `out` over n ranks is the serial run in `serial_out`: the summary's figures
+    (and `keys`), timeseries.csv (and `files`) and each of `series` (`frames` frames) byte for
+    byte."""
     summary = json.loads(read(os.path.join(out, "summary.json")))
     serial = json.loads(read(os.path.join(serial_out, "summary.json")))
     # It was decomposed: n boxes, one per rank (a serial run, n = 1, says nothing of ranks).
@@ -63,10 +64,10 @@ def check_bitwise(test, serial_out, out, n, series, frames):
         grid = summary["mpi_grid"]
         test.assertEqual(grid[0] * grid[1] * grid[2], n)
     for key in ("status", "steps", "simulated_time", "neighbor_rebuilds", "particles",
-                "meshes", "time_step", "mass_balance", "warnings"):
+                "meshes", "time_step", "mass_balance", "warnings", *keys):
         test.assertEqual(summary[key], serial[key], key)
-    test.assertEqual(read(os.path.join(out, "timeseries.csv")),
-                     read(os.path.join(serial_out, "timeseries.csv")))
+    for name in ("timeseries.csv", *files):
+        test.assertEqual(read(os.path.join(out, name)), read(os.path.join(serial_out, name)), name)
     # Every frame byte for byte: positions, velocities, spins (float64, listed by id) and
     # each triangle's wear, energies and pressures.
     for name in series:
@@ -355,6 +356,91 @@ class DecomposedClumpsAreTheSerialRun(unittest.TestCase):
         self.assertLess(bodies[-1], max(bodies))
 
 
+def chute_case(d):
+    """stream_on_plate.yaml made a small two-way coupled chute in folder d (its path): the
+    stream lands on the plate within 0.05 s, so three of the five 0.05 s coupling intervals are
+    rerun (each first pass starts from the previous interval's displacement), and two beads are
+    traced."""
+    with open(os.path.join(HERE, "cases", "stream_on_plate.yaml")) as f:
+        text = f.read()
+    for old, new in (("end_time: 1.2", "end_time: 0.25"),
+                     ("min: [-0.02, -0.03, 0.30], max: [0.02, 0.03, 0.31]",
+                      "min: [-0.02, -0.03, 0.10], max: [0.02, 0.03, 0.11]"),
+                     ("mode: one_way, interval: 0.1", "mode: two_way, interval: 0.05"),
+                     ("outputs: {every: 0.1, timeseries_every: 0.02}",
+                      "outputs: {every: 0.05, timeseries_every: 0.01,\n"
+                      "          trace: {ids: [5, 60], every_steps: 100}}")):
+        assert old in text, old
+        text = text.replace(old, new)
+    case = os.path.join(d, "mpi_chute.yaml")
+    with open(case, "w") as f:
+        f.write(text)
+    return case
+
+
+class DecomposedCoupledChuteIsTheSerialRun(unittest.TestCase):
+    """The two-way coupled chute over 2 ranks (docs/mpi.md, "The coupled chute"): every rank
+    solves the FEM under the per-triangle loads reduced in key order, so all accept or rerun an
+    interval alike, go back to its start from the snapshot held in memory and deform their copy
+    of the chute alike; rank 0 writes coupling.csv, the FEM frames, the answer and the report.
+    A run stopped mid-interval resumes from that interval's start, here on 3 ranks."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.case = chute_case(cls.tmp.name)
+        cls.serial = os.path.join(cls.tmp.name, "serial")
+        cls.serial_run = run("run", cls.case, "--out", cls.serial, "--threads", "1", "--quiet",
+                             "--no-report", timeout=600)
+        cls.np2 = os.path.join(cls.tmp.name, "np2")
+        cls.np2_run = mpirun(2, "run", cls.case, "--out", cls.np2, "--threads", "1", "--quiet")
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def check_same_as_serial(self, out, n):
+        self.assertEqual(self.serial_run.returncode, 0, self.serial_run.stderr)
+        check_bitwise(self, self.serial, out, n, ("particles.pvd", "mesh_plate.pvd"),
+                      6,  # t = 0, 0.05, …, 0.25
+                      keys=("stopped", "chute", "coupling"), files=("coupling.csv", "trace.csv"))
+        fem = pvd_files(os.path.join(self.serial, "fem.pvd"))
+        self.assertEqual(len(fem), 5)  # one per interval
+        for _, path in fem:
+            self.assertEqual(read(os.path.join(out, os.path.basename(path))), read(path), path)
+
+    def test_two_ranks_are_bitwise_the_serial_run(self):
+        self.assertEqual(self.np2_run.returncode, 0, self.np2_run.stdout + self.np2_run.stderr)
+        self.check_same_as_serial(self.np2, 2)
+        # Reruns happened, and the chute moved under the beads.
+        coupling = json.loads(read(os.path.join(self.np2, "summary.json")))["coupling"]
+        self.assertGreaterEqual(coupling["passes"], coupling["intervals"] + 2)
+        self.assertGreater(read(os.path.join(self.serial, "trace.csv")).count(b"\n"), 50)
+        self.assertTrue(os.path.exists(os.path.join(self.np2, "report", "index.html")))
+
+    def test_ctrl_c_mid_interval_then_resume_on_three_ranks(self):
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "parts")
+            p = start_mpirun(2, "run", self.case, "--out", out, "--threads", "1", "--quiet",
+                             "--no-report")
+            # At t = 0.1 s, more than half the work is left: mpirun's SIGTERM to the ranks
+            # comes about a second after the SIGINT.
+            wait_for(self, p, os.path.join(out, "particles_00002.vtp"))
+            p.send_signal(signal.SIGINT)
+            _, err = p.communicate(timeout=60)
+            self.assertNotEqual(p.returncode, 0, err)
+            stopped = json.loads(read(os.path.join(out, "summary.json")))
+            self.assertEqual(stopped["status"], "interrupted")
+            r = mpirun(3, "run", self.case, "--out", out, "--threads", "1", "--quiet",
+                       "--no-report", "--resume")
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+            summary = json.loads(read(os.path.join(out, "summary.json")))
+            # The checkpoint is an interval's start: 1675 steps each.
+            self.assertGreater(summary["resumed_from_step"], 0)
+            self.assertEqual(summary["resumed_from_step"] % 1675, 0)
+            self.check_same_as_serial(out, 3)
+
+
 class DecomposedRunRefuses(unittest.TestCase):
     """Bad or unsupported input: exit 2 from every rank, the reason once (rank 0) naming the
     case file and the key, no output folder, no hang (the checks depend on the case only)."""
@@ -371,9 +457,9 @@ class DecomposedRunRefuses(unittest.TestCase):
             self.assertIn(why, errors[0])
             self.assertFalse(os.path.exists(out))
 
-    def test_traced_particles(self):
-        self.refused(2, os.path.join(HERE, "cases", "tiny.yaml"), "outputs.trace:",
-                     "not yet supported")
+    def test_wear_evolving_chute(self):
+        self.refused(2, os.path.join(HERE, "cases", "uniform_slide.yaml"),
+                     "chute.wear_evolution:", "not yet supported with more than one MPI rank")
 
     def test_too_few_spheres_per_rank(self):
         # mesh.yaml has 60 beads: fewer than 50 for each of 2 ranks.
