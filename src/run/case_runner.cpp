@@ -219,8 +219,9 @@ nlohmann::json run_in_folder(Case& c, const RunOptions& options, Diagnostics& di
       coupling->flush();
       run.out->write_checkpoint(*snapshot);
     } else {
+      // A chute without intervals (mode none) keeps its pressure window's start.
       run.out->write_checkpoint(*run.solver, c.world, sources.state(), run.frames_written,
-                                run.rows_written, CouplingState{});
+                                run.rows_written, coupling ? coupling->state() : CouplingState{});
     }
     last_checkpoint = now;
   };
