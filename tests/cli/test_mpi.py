@@ -383,7 +383,8 @@ class DecomposedCoupledChuteIsTheSerialRun(unittest.TestCase):
     solves the FEM under the per-triangle loads reduced in key order, so all accept or rerun an
     interval alike, go back to its start from the snapshot held in memory and deform their copy
     of the chute alike; rank 0 writes coupling.csv, the FEM frames, the answer and the report.
-    A run stopped mid-interval resumes from that interval's start, here on 3 ranks."""
+    A run stopped mid-interval (SIGTERM, as mpirun passes on a Ctrl-C) resumes from that
+    interval's start, here on 3 ranks."""
 
     @classmethod
     def setUpClass(cls):
@@ -418,15 +419,16 @@ class DecomposedCoupledChuteIsTheSerialRun(unittest.TestCase):
         self.assertGreater(read(os.path.join(self.serial, "trace.csv")).count(b"\n"), 50)
         self.assertTrue(os.path.exists(os.path.join(self.np2, "report", "index.html")))
 
-    def test_ctrl_c_mid_interval_then_resume_on_three_ranks(self):
+    def test_stopped_mid_interval_then_resumed_on_three_ranks(self):
         with tempfile.TemporaryDirectory() as d:
             out = os.path.join(d, "parts")
             p = start_mpirun(2, "run", self.case, "--out", out, "--threads", "1", "--quiet",
                              "--no-report")
-            # At t = 0.1 s, more than half the work is left: mpirun's SIGTERM to the ranks
-            # comes about a second after the SIGINT.
+            # The SIGTERM that mpirun passes on for a Ctrl-C, sent to the ranks at once: mpirun
+            # itself takes about 2 s, enough for this short run to end first.
             wait_for(self, p, os.path.join(out, "particles_00002.vtp"))
-            p.send_signal(signal.SIGINT)
+            for pid in rank_pids(p.pid).values():
+                os.kill(pid, signal.SIGTERM)
             _, err = p.communicate(timeout=60)
             self.assertNotEqual(p.returncode, 0, err)
             stopped = json.loads(read(os.path.join(out, "summary.json")))
