@@ -4,12 +4,11 @@
 
 namespace chutewear::app {
 
-/// Sets libgomp's wait policy unless the user chose one (OMP_WAIT_POLICY or GOMP_SPINCOUNT):
-/// passive, with the spin of wait_spin_count (dem/parallel.hpp) for the load the run starts into.
-/// libgomp reads its settings once, when it is loaded, before main(): the program sets them and
-/// executes itself again (/proc/self/exe, the same arguments). Returns when the policy was already
-/// set or the re-execution failed (then libgomp's default stays: correct results, slower beside a
-/// busy process).
+/// Makes the OpenMP runtime wait passively unless the user chose a policy (OMP_WAIT_POLICY or
+/// GOMP_SPINCOUNT). libgomp reads its settings once, when it is loaded, before main(): the
+/// program sets OMP_WAIT_POLICY=PASSIVE and executes itself again (/proc/self/exe, the same
+/// arguments). Returns only when the policy was already set or the re-execution failed (then
+/// libgomp's default stays: correct results, slower beside a busy process).
 void ensure_wait_policy(char** argv);
 
 }  // namespace chutewear::app

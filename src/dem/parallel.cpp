@@ -60,10 +60,6 @@ std::optional<int> cgroup_quota_cores(std::string_view cpu_max) {
   return static_cast<int>(std::max(1LL, quota / period));
 }
 
-int wait_spin_count(double load, int threads, int cores) {
-  return load + threads <= cores + 0.5 ? kIdleSpinCount : 0;
-}
-
 int available_cores() {
   int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   cpu_set_t mask;

@@ -26,19 +26,6 @@ inline int threads_for(std::size_t n) {
   return n > static_cast<std::size_t>(kMinParallel) ? omp_get_max_threads() : 1;
 }
 
-/// libgomp iterations a thread waiting at a barrier spins before it sleeps on a machine with a
-/// free core for every thread: ~20 µs by libgomp's own estimate of 100 000 per ms, longer than
-/// most waits at a flowing case's barriers (the other thread's lag; a sleep and wake-up costs
-/// about as long again, docs/performance.md), far shorter than the time slice of a process that
-/// shares the core.
-inline constexpr int kIdleSpinCount = 2000;
-
-/// The spin count (GOMP_SPINCOUNT) for a run of `threads` threads on `cores` cores that starts
-/// into `load` runnable processes: kIdleSpinCount when every thread has a free core (load +
-/// threads ≤ cores + 0.5), else 0 (sleep at once: a spinner would take the core of the thread it
-/// waits for).
-int wait_spin_count(double load, int threads, int cores);
-
 /// The cores this process may use, the default thread count: the CPUs of its affinity mask
 /// (sched_getaffinity: taskset, numactl, a batch system's binding), capped by the CPU quota of
 /// its cgroup v2 and every parent (cpu.max; a container's --cpus). At least 1.

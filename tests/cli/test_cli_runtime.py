@@ -61,38 +61,20 @@ def wait_for(test, proc, path, seconds=60):
 
 
 class Threads(unittest.TestCase):
-    def test_program_chooses_the_wait_policy_from_the_load(self):
+    def test_program_sets_a_passive_wait_policy(self):
         """libgomp spins at every barrier unless told otherwise, which made 2 threads 2-7x
-        slower than 1 beside a busy process (item 3); sleeping at once costs a wake-up per
-        barrier on an idle machine. The program waits passively with a spin of 2000 when every
-        thread has a free core at its start (processes runnable + threads <= cores + 0.5),
-        without one otherwise: libgomp reports the spin count it uses under OMP_DISPLAY_ENV=verbose
-        (300000 by default). A user's own setting is kept; a child of a run (a sweep's case)
-        chooses anew."""
-        def spin_count(cpus=None, threads=None, **env):
-            # `check` takes no --threads; `run` does.
-            command = (["check", TINY] if threads is None else
-                       ["run", TINY, "--out", d, "--quiet", "--no-report", "--threads",
-                        str(threads)])
-            cmd = ([] if cpus is None else ["taskset", "-c", cpus]) + [BIN] + command
-            r = subprocess.run(cmd, capture_output=True, text=True,
+        slower than 1 beside a busy process (item 3). The program makes it wait passively:
+        libgomp reports the spin count it uses under OMP_DISPLAY_ENV=verbose (300000 by
+        default, 0 when passive); a user's own setting is kept."""
+        def spin_count(**env):
+            r = subprocess.run([BIN, "check", TINY], capture_output=True, text=True,
                                env=env_without_wait_policy(OMP_DISPLAY_ENV="verbose", **env))
             self.assertEqual(r.returncode, 0, r.stderr)
             # The last report: the program's own start, after it set the policy and restarted.
             return re.findall(r"GOMP_SPINCOUNT = '(\d+)'", r.stderr)[-1]
-
-        with tempfile.TemporaryDirectory() as d:
-            # One core for two threads: never a free core each.
-            self.assertEqual(spin_count(cpus=str(min(os.sched_getaffinity(0))), threads=2), "0")
-            # One thread never waits at a barrier. (When two or more spin: dem/parallel.hpp's
-            # wait_spin_count, with its unit test.)
-            self.assertEqual(spin_count(threads=1), "0")
-            self.assertEqual(spin_count(OMP_WAIT_POLICY="ACTIVE"), "30000000000")
-            self.assertEqual(spin_count(GOMP_SPINCOUNT="10000"), "10000")
-            # Inherited from a parent run's choice (another pid): chosen anew.
-            self.assertEqual(spin_count(cpus=str(min(os.sched_getaffinity(0))), threads=2,
-                                        OMP_WAIT_POLICY="PASSIVE", GOMP_SPINCOUNT="2000",
-                                        CHUTEWEAR_WAIT_CHOSEN_BY="1"), "0")
+        self.assertEqual(spin_count(), "0")
+        self.assertEqual(spin_count(OMP_WAIT_POLICY="ACTIVE"), "30000000000")
+        self.assertEqual(spin_count(GOMP_SPINCOUNT="10000"), "10000")
 
     def test_default_thread_count_follows_the_affinity_mask(self):
         """A process bound to one core (taskset, a batch system) runs one thread by default."""

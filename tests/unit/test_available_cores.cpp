@@ -29,18 +29,5 @@ TEST(AvailableCores, NeverMoreThanTheAffinityMaskAllows) {
   EXPECT_LE(available_cores(), CPU_COUNT(&mask));
 }
 
-// Spin only where every thread has a core to itself: on an idle 2-core machine 2 threads spin,
-// beside one busy process they sleep at once (a spinner would hold the core the thread it waits
-// for needs), and one thread beside one busy process still has its core.
-TEST(WaitSpinCount, SpinsOnlyWhenEveryThreadHasAFreeCore) {
-  EXPECT_EQ(wait_spin_count(0.0, 2, 2), kIdleSpinCount);
-  EXPECT_EQ(wait_spin_count(0.5, 2, 2), kIdleSpinCount);
-  EXPECT_EQ(wait_spin_count(0.6, 2, 2), 0);
-  EXPECT_EQ(wait_spin_count(1.0, 2, 2), 0);
-  EXPECT_EQ(wait_spin_count(1.0, 1, 2), kIdleSpinCount);
-  EXPECT_EQ(wait_spin_count(3.0, 4, 16), kIdleSpinCount);
-  EXPECT_EQ(wait_spin_count(13.0, 4, 16), 0);
-}
-
 }  // namespace
 }  // namespace chutewear
