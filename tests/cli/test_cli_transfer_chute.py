@@ -208,10 +208,12 @@ class TransferChute(unittest.TestCase):
                                        "1", "--no-report", "--checkpoint-every", "0.5"], ready,
                                       0.7),
                             "the run ended before it could be killed")
-            self.assertFalse([n for n in os.listdir(parts) if n.endswith(".tmp")])
             r = run("run", self.case, "--out", parts, "--quiet", "--threads", "1", "--no-report",
                     "--resume", timeout=900)
             self.assertEqual(r.returncode, 0, r.stderr)
+            # A kill during a write leaves that file's temporary (the file itself is whole or
+            # absent: written to NAME.tmp, then renamed); the resume removes it.
+            self.assertFalse([n for n in os.listdir(parts) if n.endswith(".tmp")])
             assert_same_outputs(self, self.out, parts,
                                 ("timeseries.csv", "coupling.csv", "fem.pvd", "mesh_chute.pvd"),
                                 ("chute", "coupling", "mass_balance", "meshes", "steps"))
