@@ -10,7 +10,7 @@ find_program(DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED
 # cores with the tests CTest runs beside them (tests/CMakeLists.txt).
 set(cli_modules
   # module                   cost [s]
-  test_mpi                   90  # mpirun -np 2, 3, 4, resumes, sources, chute, alone (below); only where CMake finds MPI
+  test_mpi                  100  # mpirun -np 2, 3, 4, resumes, sources, chute, alone (below); only where CMake finds MPI
   test_cli_throughput        90
   test_upscaling             60
   test_cli_transfer_chute    55
@@ -49,8 +49,8 @@ while(cli_modules)
   set_tests_properties(${name} PROPERTIES
     LABELS cli TIMEOUT 900 COST ${cost}
     ENVIRONMENT "CHUTEWEAR_BIN=$<TARGET_FILE:chutewear_cli>;CHUTEWEAR_ROOT=${PROJECT_SOURCE_DIR};OMP_WAIT_POLICY=PASSIVE;CHUTEWEAR_MPIEXEC=${MPIEXEC_EXECUTABLE}")
-  # The MPI module runs alone: its ranks poll while they wait, and beside another test on the
-  # same cores its ~25 launches took 296 s in CI instead of ~70 s on free cores.
+  # The MPI module runs alone (first: the costliest): its ranks poll while they wait, and beside
+  # another test on the same cores its ~25 launches took 296 s in CI instead of ~70 s.
   if(name STREQUAL "mpi")
     set_tests_properties(${name} PROPERTIES RUN_SERIAL TRUE)
   endif()
