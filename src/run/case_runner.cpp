@@ -191,7 +191,7 @@ nlohmann::json run_in_folder(Case& c, const RunOptions& options, Diagnostics& di
   // A wear-evolving chute (docs/liner-life.md): epochs close at accepted interval ends.
   std::optional<LinerLife> life;
   if (c.chute && c.chute->wear_evolution)
-    life.emplace(c, options.out_dir, *coupling, c.world, resumed.has_value());
+    life.emplace(c, options.out_dir, *coupling, c.world, resumed.has_value(), true);
   std::optional<Checkpoint> snapshot;
   const std::uint64_t first_step = run.solver->step_count();
   if (!resumed) {

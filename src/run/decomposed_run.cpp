@@ -22,6 +22,7 @@
 #include "run/chute_answer.hpp"
 #include "run/chute_coupling.hpp"
 #include "run/decomposed_checkpoint.hpp"
+#include "run/liner_life.hpp"
 #include "run/particle_sources.hpp"
 #include "run/steady_wear_check.hpp"
 
@@ -95,12 +96,6 @@ std::optional<std::size_t> spheres_to_hold(const Case& c) {
 }  // namespace
 
 void check_decomposable(const Case& c, int ranks, const int dims[3]) {
-  const std::string why = " with more than one MPI rank (docs/mpi.md); run it on one rank";
-  const auto refuse = [&](const std::string& key, const std::string& what) {
-    throw InputError(c.file + ": " + key + ": " + what + " not yet supported" + why);
-  };
-  if (c.chute && c.chute->wear_evolution)
-    refuse("chute.wear_evolution", "the wear-evolving chute is");
   const std::optional<std::size_t> n = spheres_to_hold(c);
   if (n && *n < kMinSpheresPerRank * static_cast<std::size_t>(ranks)) {
     std::ostringstream msg;
@@ -236,6 +231,11 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
     else
       coupling->continue_from(state);
   }
+  // A wear-evolving chute (docs/liner-life.md): every rank wears its chute mesh and thins its
+  // FEM liner alike, from the same reduced per-triangle wear; rank 0 writes the files.
+  std::optional<LinerLife> life;
+  if (c.chute && c.chute->wear_evolution)
+    life.emplace(c, options.out_dir, *coupling, c.world, resumed.has_value(), root);
   resumed.reset();
   Solver& solver = *solver_storage;
   const std::uint64_t first_step = solver.step_count();
@@ -326,7 +326,7 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
   const auto start = Clock::now();
   auto last_report = start, last_checkpoint = start;
   const auto wall_interval = std::chrono::duration<double>(options.checkpoint_wall_seconds);
-  bool interrupted = false, stopped_steady = false;
+  bool interrupted = false, stopped_steady = false, stopped_worn_through = false;
   // A chute with a steady_error stops once its wear rate is steady: rank 0 fits it from the
   // timeseries it wrote and every rank takes its word, at the same checks.
   SteadyWearCheck steady_check(c, dt);
@@ -376,9 +376,14 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
         coupling->start_pass(solver, c.world);
         continue;
       }
+      const bool worn_through = life && life->after_interval(solver, c.world, diag);
       coupling->begin_interval(solver);
       take_snapshot();
       coupling->start_pass(solver, c.world);
+      if (worn_through) {
+        stopped_worn_through = true;
+        break;
+      }
       if (steady_now(solver.time())) {
         stopped_steady = true;
         break;
@@ -433,9 +438,10 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
     options.on_progress({solver.step_count(), total_steps, solver.time(), c.end_time, wall});
   nlohmann::json summary = {
       {"status", interrupted ? "interrupted" : "completed"},
-      {"stopped", interrupted      ? "interrupted"
-                  : stopped_steady ? "steady wear rate"
-                                   : "end_time"},
+      {"stopped", interrupted            ? "interrupted"
+                  : stopped_steady       ? "steady wear rate"
+                  : stopped_worn_through ? "worn through"
+                                         : "end_time"},
       {"case_file", c.file},
       {"inputs", c.echo},
       {"time_step", with_unit(dt, "s")},
@@ -462,6 +468,7 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
     summary["chute"] =
         chute_answer(c, solver, options.out_dir, coupling->state(), stopped_steady, diag);
     summary["coupling"] = coupling->summary();
+    if (life) summary["chute"]["wear_evolution"] = life->summary(c, diag);
   }
   summary["warnings"] = diag.warnings();
   out->write_summary(summary);

@@ -50,7 +50,7 @@ std::pair<std::vector<double>, std::vector<double>> first_and_last_rows(const st
 }  // namespace
 
 LinerLife::LinerLife(const Case& c, const std::string& out_dir, ChuteCoupling& coupling,
-                     World& world, bool resume)
+                     World& world, bool resume, bool writes)
     : settings_(*c.chute->wear_evolution),
       mesh_index_(c.chute->mesh_index),
       hours_per_year_(c.chute->duty.hours_per_year),
@@ -59,18 +59,21 @@ LinerLife::LinerLife(const Case& c, const std::string& out_dir, ChuteCoupling& c
       normal_(plate_normal(rest_)),
       coupling_(coupling),
       state_(coupling.liner_state()),
-      pvd_(out_dir + "/liner.pvd", coupling.liner_state().frames) {
-  const std::string path = out_dir + "/liner_life.csv";
-  if (resume) {
-    truncate_csv_after(path, coupling.state().interval_start_step);
-    csv_.open(path, std::ios::app);
-  } else {
-    state_.depth.assign(rest_.num_triangles(), 0.0);
-    csv_.open(path, std::ios::trunc);
-    csv_ << kHeader;
+      pvd_(out_dir + "/liner.pvd", coupling.liner_state().frames),
+      writes_(writes) {
+  if (!resume) state_.depth.assign(rest_.num_triangles(), 0.0);
+  if (writes_) {
+    const std::string path = out_dir + "/liner_life.csv";
+    if (resume) {
+      truncate_csv_after(path, coupling.state().interval_start_step);
+      csv_.open(path, std::ios::app);
+    } else {
+      csv_.open(path, std::ios::trunc);
+      csv_ << kHeader;
+    }
+    if (!csv_) throw RunError(path + ": cannot open for writing");
+    csv_.flush();
   }
-  if (!csv_) throw RunError(path + ": cannot open for writing");
-  csv_.flush();
   if (resume && state_.epochs > 0) {
     const std::vector<double> d = vertex_wear_depths(rest_, state_.depth);
     wear_mesh(world, d);
@@ -93,7 +96,7 @@ bool LinerLife::after_interval(Solver& solver, World& world, Diagnostics& diag) 
     st.open = 1;
     st.epoch_start = time;
     st.volume_at_start = volume;
-    write_frame(std::vector<double>(rest_.num_vertices(), 0.0));
+    if (writes_) write_frame(std::vector<double>(rest_.num_vertices(), 0.0));
     return false;
   }
   // The window in whole coupling intervals, the nearest number (at least one).
@@ -144,16 +147,18 @@ bool LinerLife::after_interval(Solver& solver, World& world, Diagnostics& diag) 
   solver.on_walls_deformed();
   if (!st.worn_through) coupling_.thin_liner(d);
 
-  const double hours = st.operating / 3600.0;
-  std::ostringstream row;  // one write, flushed: a killed run leaves whole rows only
-  row << std::setprecision(10) << st.epochs << ',' << solver.step_count() << ',' << time << ',' << a
-      << ',' << hours << ',' << hours / hours_per_year_ << ',' << st.depth[st.deepest] << ','
-      << *std::max_element(d.begin(), d.end()) << ','
-      << archard_volume(rest_, st.depth) / rest_.total_area() << ',' << removed_volume(rest_, d)
-      << ',' << archard_volume(rest_, st.depth) << ',' << coupling_.last_displacement() << ','
-      << coupling_.last_von_mises() << '\n';
-  csv_ << row.str() << std::flush;
-  write_frame(d);
+  if (writes_) {
+    const double hours = st.operating / 3600.0;
+    std::ostringstream row;  // one write, flushed: a killed run leaves whole rows only
+    row << std::setprecision(10) << st.epochs << ',' << solver.step_count() << ',' << time << ','
+        << a << ',' << hours << ',' << hours / hours_per_year_ << ',' << st.depth[st.deepest] << ','
+        << *std::max_element(d.begin(), d.end()) << ','
+        << archard_volume(rest_, st.depth) / rest_.total_area() << ',' << removed_volume(rest_, d)
+        << ',' << archard_volume(rest_, st.depth) << ',' << coupling_.last_displacement() << ','
+        << coupling_.last_von_mises() << '\n';
+    csv_ << row.str() << std::flush;
+    write_frame(d);
+  }
   st.epoch_start = time;
   st.volume_at_start = volume;
   return st.worn_through != 0;

@@ -24,13 +24,15 @@ namespace chutewear {
 /// of every accepted coupling interval.
 class LinerLife {
  public:
-  /// Keeps the chute mesh as built (the rest surface, which must be unworn and undeformed) and
-  /// opens liner_life.csv and liner.pvd in `out_dir`. The epochs' state lives in the coupling's
-  /// (CouplingState::liner), so snapshots and checkpoints carry it; `resume`: continue from it,
-  /// dropping the CSV rows written after it, and put the worn surface back on the chute mesh
-  /// (the solver's checkpointed candidates were listed for it) and under the FEM.
+  /// Keeps the chute mesh as built (the rest surface, which must be unworn and undeformed) and,
+  /// when it `writes` (a serial run, rank 0 of a decomposed one), opens liner_life.csv and
+  /// liner.pvd in `out_dir`; the other ranks wear their chute and FEM alike without files. The
+  /// epochs' state lives in the coupling's (CouplingState::liner), so snapshots and checkpoints
+  /// carry it; `resume`: continue from it, dropping the CSV rows written after it, and put the
+  /// worn surface back on the chute mesh (the solver's checkpointed candidates were listed for
+  /// it) and under the FEM.
   LinerLife(const Case& c, const std::string& out_dir, ChuteCoupling& coupling, World& world,
-            bool resume);
+            bool resume, bool writes);
 
   /// At the end of an accepted coupling interval at the solver's time: opens the first epoch
   /// once the time reaches `start`; closes an epoch whose window has passed: the factor
@@ -40,8 +42,8 @@ class LinerLife {
   /// wear-through.
   bool after_interval(Solver& solver, World& world, Diagnostics& diag);
 
-  /// The "wear_evolution" block of summary.json's chute; warns when the run ended before
-  /// wear-through.
+  /// The "wear_evolution" block of summary.json's chute (from the process that writes the
+  /// files); warns when the run ended before wear-through.
   nlohmann::json summary(const Case& c, Diagnostics& diag) const;
 
  private:
@@ -59,6 +61,7 @@ class LinerLife {
   LinerLifeState& state_;  // in the coupling's state
   PvdSeries pvd_;
   std::ofstream csv_;
+  bool writes_;
 };
 
 }  // namespace chutewear

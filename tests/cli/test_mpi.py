@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: MIT
 """One case decomposed over MPI ranks (docs/mpi.md): `mpirun -np 2` and `mpirun -np 4
 --oversubscribe` give bitwise the serial run's results (timeseries.csv, every particle, mesh
-and clump frame, the summary's figures), with spheres, clumps, factories and outflows; a run
+and clump frame, the summary's figures), with spheres, clumps, factories and outflows, a
+coupled and a wear-evolving chute (their coupling.csv, FEM frames, liner_life.csv); a run
 stopped by Ctrl-C or by kill -9 of one rank resumes
 from its per-rank checkpoint, on the same or another rank count, to bitwise the same results;
 what a decomposed run does not support yet, and a bad resume, are refused on every rank with
@@ -356,11 +357,36 @@ class DecomposedClumpsAreTheSerialRun(unittest.TestCase):
         self.assertLess(bodies[-1], max(bodies))
 
 
-def chute_case(d):
+def run_chute_serially(cls, make_case):
+    """The case make_case(folder) in the class's temporary folder cls.tmp (cls.case), run
+    serially into cls.serial (cls.serial_run)."""
+    cls.tmp = tempfile.TemporaryDirectory()
+    cls.case = make_case(cls.tmp.name)
+    cls.serial = os.path.join(cls.tmp.name, "serial")
+    cls.serial_run = run("run", cls.case, "--out", cls.serial, "--threads", "1", "--quiet",
+                         "--no-report", timeout=600)
+
+
+def check_chute_bitwise(test, out, n, frames, series, files=()):
+    """The coupled chute's run in `out` over n ranks is test's serial run (run_chute_serially):
+    check_bitwise with the particle and mesh frames (`frames` each), the answer, coupling.csv,
+    trace.csv and `files`, and each of `series` ({.pvd: its frame count}) frame by frame."""
+    test.assertEqual(test.serial_run.returncode, 0, test.serial_run.stderr)
+    check_bitwise(test, test.serial, out, n, ("particles.pvd", "mesh_plate.pvd"), frames,
+                  keys=("stopped", "chute", "coupling"),
+                  files=("coupling.csv", "trace.csv", *series, *files))
+    for name, count in series.items():
+        listed = pvd_files(os.path.join(test.serial, name))
+        test.assertEqual(len(listed), count, name)
+        for _, path in listed:
+            test.assertEqual(read(os.path.join(out, os.path.basename(path))), read(path), path)
+
+
+def chute_case(d, edits=(), name="mpi_chute.yaml"):
     """stream_on_plate.yaml made a small two-way coupled chute in folder d (its path): the
     stream lands on the plate within 0.05 s, so three of the five 0.05 s coupling intervals are
     rerun (each first pass starts from the previous interval's displacement), and two beads are
-    traced."""
+    traced; then `edits` (old, new) made to it."""
     with open(os.path.join(HERE, "cases", "stream_on_plate.yaml")) as f:
         text = f.read()
     for old, new in (("end_time: 1.2", "end_time: 0.25"),
@@ -369,10 +395,11 @@ def chute_case(d):
                      ("mode: one_way, interval: 0.1", "mode: two_way, interval: 0.05"),
                      ("outputs: {every: 0.1, timeseries_every: 0.02}",
                       "outputs: {every: 0.05, timeseries_every: 0.01,\n"
-                      "          trace: {ids: [5, 60], every_steps: 100}}")):
+                      "          trace: {ids: [5, 60], every_steps: 100}}"),
+                     *edits):
         assert old in text, old
         text = text.replace(old, new)
-    case = os.path.join(d, "mpi_chute.yaml")
+    case = os.path.join(d, name)
     with open(case, "w") as f:
         f.write(text)
     return case
@@ -383,16 +410,11 @@ class DecomposedCoupledChuteIsTheSerialRun(unittest.TestCase):
     solves the FEM under the per-triangle loads reduced in key order, so all accept or rerun an
     interval alike, go back to its start from the snapshot held in memory and deform their copy
     of the chute alike; rank 0 writes coupling.csv, the FEM frames, the answer and the report.
-    A run stopped mid-interval (SIGTERM, as mpirun passes on a Ctrl-C) resumes from that
-    interval's start, here on 3 ranks."""
+    (A coupled run stopped mid-interval and resumed: DecomposedWearEvolvingChuteIsTheSerialRun.)"""
 
     @classmethod
     def setUpClass(cls):
-        cls.tmp = tempfile.TemporaryDirectory()
-        cls.case = chute_case(cls.tmp.name)
-        cls.serial = os.path.join(cls.tmp.name, "serial")
-        cls.serial_run = run("run", cls.case, "--out", cls.serial, "--threads", "1", "--quiet",
-                             "--no-report", timeout=600)
+        run_chute_serially(cls, chute_case)
         cls.np2 = os.path.join(cls.tmp.name, "np2")
         cls.np2_run = mpirun(2, "run", cls.case, "--out", cls.np2, "--threads", "1", "--quiet")
 
@@ -401,14 +423,8 @@ class DecomposedCoupledChuteIsTheSerialRun(unittest.TestCase):
         cls.tmp.cleanup()
 
     def check_same_as_serial(self, out, n):
-        self.assertEqual(self.serial_run.returncode, 0, self.serial_run.stderr)
-        check_bitwise(self, self.serial, out, n, ("particles.pvd", "mesh_plate.pvd"),
-                      6,  # t = 0, 0.05, …, 0.25
-                      keys=("stopped", "chute", "coupling"), files=("coupling.csv", "trace.csv"))
-        fem = pvd_files(os.path.join(self.serial, "fem.pvd"))
-        self.assertEqual(len(fem), 5)  # one per interval
-        for _, path in fem:
-            self.assertEqual(read(os.path.join(out, os.path.basename(path))), read(path), path)
+        check_chute_bitwise(self, out, n, 6,  # t = 0, 0.05, …, 0.25
+                            {"fem.pvd": 5})  # one per interval
 
     def test_two_ranks_are_bitwise_the_serial_run(self):
         self.assertEqual(self.np2_run.returncode, 0, self.np2_run.stdout + self.np2_run.stderr)
@@ -419,28 +435,71 @@ class DecomposedCoupledChuteIsTheSerialRun(unittest.TestCase):
         self.assertGreater(read(os.path.join(self.serial, "trace.csv")).count(b"\n"), 50)
         self.assertTrue(os.path.exists(os.path.join(self.np2, "report", "index.html")))
 
-    def test_stopped_mid_interval_then_resumed_on_three_ranks(self):
+
+def wear_chute_case(d):
+    """chute_case with a 4 mm plate under a 2 mm liner that wears (docs/liner-life.md): epochs
+    of one 0.05 s interval from 0.05 s, each moving the deepest vertex by 0.3 mm (a tenth of
+    the 3 mm beads' radius), so the deepest triangle reaches the 1.5 mm allowance at the third
+    epoch's end (t = 0.2 s): worn through. A coarse FEM (20 × 5 elements per layer) keeps each
+    epoch's refactorisation short; intervals 2 to 4 are rerun once."""
+    return chute_case(d, (("liner: {thickness: 0.0}",
+                           "plate: {thickness: 0.004}\n"
+                           "  liner: {thickness: 0.002}\n"
+                           "  elements: {along: 20, across: 5}\n"
+                           "  wear_evolution: {start: 0.05, window: 0.05, max_step_over_radius: 0.1,"
+                           " allowance: 0.0015}"),), "mpi_wear.yaml")
+
+
+class DecomposedWearEvolvingChuteIsTheSerialRun(unittest.TestCase):
+    """The wear-evolving chute over ranks (docs/mpi.md, "The coupled chute"): at each epoch's
+    end every rank wears its copy of the chute mesh and thins its FEM liner from the same
+    per-triangle wear (reduced in key order), so all go on alike and stop at wear-through at the
+    same step; rank 0 writes liner_life.csv and liner.pvd. A run stopped on 2 ranks mid-interval
+    after the first epoch resumes from its interval's start on 3 ranks, across the later epochs,
+    and the files are the serial run's: the part before the stop comes from 2 ranks, the part
+    after from 3 (2 and 4 ranks uninterrupted, and a resume on 2, checked by hand)."""
+
+    @classmethod
+    def setUpClass(cls):
+        run_chute_serially(cls, wear_chute_case)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def check_same_as_serial(self, out, n):
+        # The FEM frames, one per interval; the worn surface at the first epoch's start and
+        # after each epoch.
+        check_chute_bitwise(self, out, n, 5,  # t = 0, 0.05, …, 0.2
+                            {"fem.pvd": 4, "liner.pvd": 4}, files=("liner_life.csv",))
+
+    def test_stopped_after_an_epoch_on_two_ranks_then_resumed_on_three(self):
         with tempfile.TemporaryDirectory() as d:
             out = os.path.join(d, "parts")
             p = start_mpirun(2, "run", self.case, "--out", out, "--threads", "1", "--quiet",
                              "--no-report")
-            # The SIGTERM that mpirun passes on for a Ctrl-C, sent to the ranks at once: mpirun
-            # itself takes about 2 s, enough for this short run to end first.
-            wait_for(self, p, os.path.join(out, "particles_00002.vtp"))
+            # The SIGTERM that mpirun passes on for a Ctrl-C, sent to the ranks at once (mpirun
+            # itself takes about 2 s), once the first epoch has closed (t = 0.1 s).
+            wait_for(self, p, os.path.join(out, "liner_00001.vtp"))
             for pid in rank_pids(p.pid).values():
                 os.kill(pid, signal.SIGTERM)
             _, err = p.communicate(timeout=60)
             self.assertNotEqual(p.returncode, 0, err)
-            stopped = json.loads(read(os.path.join(out, "summary.json")))
-            self.assertEqual(stopped["status"], "interrupted")
+            self.assertEqual(json.loads(read(os.path.join(out, "summary.json")))["status"],
+                             "interrupted")
             r = mpirun(3, "run", self.case, "--out", out, "--threads", "1", "--quiet",
                        "--no-report", "--resume")
             self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+            # From the start of an interval after the first epoch (1675 steps each) and before
+            # the last epoch's end (step 6700): the worn chute and the thinned liner came back
+            # from the set, and an epoch closed after the resume.
             summary = json.loads(read(os.path.join(out, "summary.json")))
-            # The checkpoint is an interval's start: 1675 steps each.
-            self.assertGreater(summary["resumed_from_step"], 0)
-            self.assertEqual(summary["resumed_from_step"] % 1675, 0)
+            self.assertIn(summary["resumed_from_step"], (3350, 5025))
             self.check_same_as_serial(out, 3)
+            self.assertEqual(summary["stopped"], "worn through")
+            self.assertEqual(summary["chute"]["wear_evolution"]["epochs"], 3)
+            self.assertGreaterEqual(summary["coupling"]["passes"],
+                                    summary["coupling"]["intervals"] + 2)
 
 
 class DecomposedRunRefuses(unittest.TestCase):
@@ -458,10 +517,6 @@ class DecomposedRunRefuses(unittest.TestCase):
             self.assertIn(key, errors[0])
             self.assertIn(why, errors[0])
             self.assertFalse(os.path.exists(out))
-
-    def test_wear_evolving_chute(self):
-        self.refused(2, os.path.join(HERE, "cases", "uniform_slide.yaml"),
-                     "chute.wear_evolution:", "not yet supported with more than one MPI rank")
 
     def test_too_few_spheres_per_rank(self):
         # mesh.yaml has 60 beads: fewer than 50 for each of 2 ranks.
