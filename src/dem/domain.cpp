@@ -290,6 +290,18 @@ void Domain::on_removed(std::span<const std::uint32_t> indices) {
   key.resize(kept);
   owned.resize(kept);
   particles_ -= gone.size();
+  // The ghost lists in the new numbering (the rebuild that follows reads which ranks held each
+  // sphere from them); the clump lists are listed anew there.
+  for (auto* lists : {&send, &recv})
+    for (std::vector<std::uint32_t>& l : *lists) {
+      std::size_t at = 0;
+      for (const std::uint32_t i : l) {
+        const auto below = std::lower_bound(indices.begin(), indices.end(), i);
+        if (below != indices.end() && *below == i) continue;
+        l[at++] = i - static_cast<std::uint32_t>(below - indices.begin());
+      }
+      l.resize(at);
+    }
 }
 
 }  // namespace chutewear

@@ -68,6 +68,7 @@ class Domain {
   std::vector<std::uint8_t> owned;
   /// Per rank: the owned spheres whose state goes to it each step, and the ghosts that come
   /// from it (local indices, in key order on both sides); likewise the clumps (local bodies).
+  /// The next rebuild reads from them which ranks hold each sphere before it.
   std::vector<std::vector<std::uint32_t>> send, recv, send_bodies, recv_bodies;
 
   /// The rank that owns a unit whose spheres lie at `x` (a free sphere, or a clump's sub-spheres
@@ -115,7 +116,7 @@ class Domain {
   void on_appended(std::size_t local_particles);
   /// Call before the local spheres at `indices` (ascending: every local copy, owned or ghost, of
   /// the spheres deleted on all ranks) are deleted: the keys of the others close up as the
-  /// serial storage does. Collective.
+  /// serial storage does, and the sphere ghost lists are renumbered. Collective.
   void on_removed(std::span<const std::uint32_t> indices);
 
  private:

@@ -148,8 +148,9 @@ class Solver {
   /// Plane walls beyond this many are checked for every sphere at every step.
   static constexpr std::size_t kMaskedWalls = 64;
   /// Decomposed runs (solver_domain.cpp): sends every owned sphere with its contact state to
-  /// its owner and ghost holders on other ranks and lays the spheres kept and received out in
-  /// key order, at the start of a rebuild (with the serial run's sort, when due).
+  /// its owner and ghost holders on other ranks that did not hold it before, and lays the
+  /// spheres kept and received out in key order, at the start of a rebuild (with the serial
+  /// run's sort, when due).
   void redistribute();
   /// Appends sphere i's record (its state, plane-wall slots, mesh candidates, half-list row
   /// with partner keys) under the keys `key` of the local spheres.

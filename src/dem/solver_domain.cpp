@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 // The solver's side of a decomposed run (domain.hpp, docs/mpi.md): at every neighbour-list
 // rebuild each rank sends each sphere it owns, with all the contact state the solver keeps for
-// it, to the rank that owns it now and to the ranks that hold it as a ghost (a sphere that stays
-// on its rank, owned or as a ghost, is taken from the rank's own arrays, with no record); the
-// ranks then lay their spheres out in key order and the rebuild merges the histories as it
-// always does.
+// it, to the ranks that hold it now (its owner, its ghost holders) and did not hold it before; a
+// sphere a rank held before and holds still, owned or as a ghost, stays in its arrays, with no
+// record. The ranks then lay their spheres out in key order and the rebuild merges the
+// histories as it always does.
 // A clump goes whole, its body state with its first sub-sphere (Domain::unit_ranks). Contacts
 // are counted and the mesh fields summed once, by the owner of the sphere.
 #include <algorithm>
@@ -48,7 +48,9 @@ struct WallEntry {
 
 // The records received, in flat arrays: record r's plane-wall slots at [r · walls, (r + 1) ·
 // walls), its mesh candidates and half-list row from candidate_start[r] and pair_start[r] on,
-// its clump's state (a first sub-sphere's) at bodies[body_at[r]].
+// its clump's state (a first sub-sphere's) at bodies[body_at[r]]; a redistribution's record also
+// has the pairs of the sphere's partners before it in the key order (their rows' entries), from
+// incoming_start[r] on, each with the key of that partner.
 struct Received {
   std::size_t walls = 0;
   std::vector<SphereHeader> header;
@@ -60,11 +62,14 @@ struct Received {
   std::vector<CandidateEntry> candidates;
   std::vector<std::uint32_t> pair_start{0};
   std::vector<PairEntry> pairs;
+  std::vector<std::uint32_t> incoming_start{0};
+  std::vector<PairEntry> incoming;
   std::vector<Vec3> neighbor_x;  // where the last neighbour list was built (checkpoints only)
 
   std::size_t size() const { return header.size(); }
-  // Appends the record at `r` (Solver::put_record's order).
-  void read(ByteReader& r) {
+  // Appends the record at `r` (Solver::put_record's order), followed by its incoming pairs when
+  // `with_incoming` (a redistribution's, not a checkpoint's).
+  void read(ByteReader& r, bool with_incoming) {
     const SphereHeader& h = header.emplace_back(r.get<SphereHeader>());
     body_at.push_back(static_cast<std::uint32_t>(bodies.size()));
     if (h.sphere.sub == 0) bodies.push_back(r.get<BodyState>());
@@ -74,24 +79,30 @@ struct Received {
     candidate_start.push_back(static_cast<std::uint32_t>(candidates.size()));
     for (std::uint32_t k = 0; k < h.pairs; ++k) pairs.push_back(r.get<PairEntry>());
     pair_start.push_back(static_cast<std::uint32_t>(pairs.size()));
+    if (with_incoming)
+      for (auto k = r.get<std::uint32_t>(); k > 0; --k) incoming.push_back(r.get<PairEntry>());
+    incoming_start.push_back(static_cast<std::uint32_t>(incoming.size()));
   }
   // Drops the records from n on.
   void truncate(std::size_t n) {
     bodies.resize(body_at[n]);
     candidates.resize(candidate_start[n]);
     pairs.resize(pair_start[n]);
+    incoming.resize(incoming_start[n]);
     header.resize(n);
     body_at.resize(n);
     wall.resize(n * walls);
     mesh_x_at_build.resize(n);
     candidate_start.resize(n + 1);
     pair_start.resize(n + 1);
+    incoming_start.resize(n + 1);
     neighbor_x.resize(std::min(neighbor_x.size(), n));
   }
 };
 
 // A rank's spheres and their contact state before a rebuild, moved aside: the spheres it keeps
-// (owned, or a ghost it holds, after the rebuild too) are laid out from here, without a record.
+// (held before, owned or as a ghost, and after the rebuild too) are laid out from here, without
+// a record.
 struct Kept {
   Particles p;
   Bodies b;
@@ -118,10 +129,14 @@ ContactHistory negated(const ContactHistory& h) {
 
 // Lays the spheres of `slots` out in key order (`slots` sorted): the particles `p` and clumps
 // `b` (their next_id kept), the domain's keys and ownership, and in `s` their plane-wall, pair
-// and mesh-candidate state; the pair list as `list` (rows and partners, sorted). An owned
-// sphere's row came from its owner, whose copy of every pair of the sphere is right (all its
-// partners are local there); a pair whose ends swapped in a new Morton order is seen from the
-// other end, where its springs point the other way (as in sort_particles).
+// and mesh-candidate state; the pair list as `list` (rows and partners, sorted). A received
+// sphere's pairs came from its previous owner, whose copy of every pair of the sphere is right
+// (all its partners are local there): its row, and the entries of the kept partners before it
+// (a received partner's row has the pair). A kept sphere's row holds every pair with a kept
+// partner, rightly: the rank held both ends since the pair's list was built, so it listed the
+// pair and evaluated it each step from the owners' values, as the owner did. A pair whose ends
+// swapped in a new Morton order is seen from the other end, where its springs point the other
+// way (as in sort_particles).
 void lay_out(std::vector<Slot>& slots, const Kept& kept, const Received& in, bool mesh_rows,
              Domain& dom, Particles& p, Bodies& b, SolverState& s, NeighborList& list) {
   std::sort(slots.begin(), slots.end(), [](const Slot& x, const Slot& y) { return x.key < y.key; });
@@ -176,38 +191,52 @@ void lay_out(std::vector<Slot>& slots, const Kept& kept, const Received& in, boo
     if (k < m && dom.key[k] == by_key[j].first)
       slot_of_kept[by_key[j].second] = static_cast<std::int64_t>(k);
   }
-  // The new slot of each received pair's partner, −1 where it is not here.
+  // The new slot of each received pair's partner, −1 where it is not here (an incoming pair's:
+  // where it is not a kept sphere).
+  const auto slot_of_key = [&](std::uint64_t key) -> std::int64_t {
+    const auto it = std::lower_bound(dom.key.begin(), dom.key.end(), key);
+    return it != dom.key.end() && *it == key ? it - dom.key.begin() : -1;
+  };
   std::vector<std::int64_t> slot_of_partner(in.pairs.size());
-  for (std::size_t e = 0; e < in.pairs.size(); ++e) {
-    const auto it = std::lower_bound(dom.key.begin(), dom.key.end(), in.pairs[e].partner);
-    slot_of_partner[e] =
-        it != dom.key.end() && *it == in.pairs[e].partner ? it - dom.key.begin() : -1;
+  for (std::size_t e = 0; e < in.pairs.size(); ++e)
+    slot_of_partner[e] = slot_of_key(in.pairs[e].partner);
+  std::vector<std::int64_t> slot_of_incoming(in.incoming.size());
+  for (std::size_t e = 0; e < in.incoming.size(); ++e) {
+    const std::int64_t k = slot_of_key(in.incoming[e].partner);
+    slot_of_incoming[e] = k >= 0 && slots[static_cast<std::size_t>(k)].kept ? k : -1;
   }
   // The pairs (i < j) of the new rows: counted per row, placed, then each row sorted by partner
-  // (a pair is in one record only, so the rows are those of a sort of all pairs).
+  // (a pair comes once: from a kept row when both ends are kept, else from the row or the
+  // incoming pairs of the one received end, or from the row of the first of two received ends;
+  // so the rows are those of a sort of all pairs).
   struct LocalPair {
     std::uint32_t i, j;
     std::uint8_t touching;
     ContactHistory springs;
   };
   const auto each_pair = [&](auto&& take) {
+    // The pair of row `row` with `other`, its springs as that row holds them.
+    const auto add = [&](std::int64_t row, std::int64_t other, std::uint8_t touching,
+                         const ContactHistory& springs) {
+      if (row < 0 || other < 0) return;
+      const auto a = static_cast<std::uint32_t>(row), b = static_cast<std::uint32_t>(other);
+      take(a < b ? LocalPair{a, b, touching, springs}
+                 : LocalPair{b, a, touching, negated(springs)});
+    };
     for (std::size_t k = 0; k < m; ++k) {
       const Slot& t = slots[k];
-      const auto a = static_cast<std::uint32_t>(k);
-      const auto add = [&](std::int64_t j, std::uint8_t touching, const ContactHistory& springs) {
-        if (j < 0) return;
-        const auto b = static_cast<std::uint32_t>(j);
-        take(a < b ? LocalPair{a, b, touching, springs}
-                   : LocalPair{b, a, touching, negated(springs)});
-      };
+      const auto a = static_cast<std::int64_t>(k);
       if (t.kept) {
         if (kept.list.row_start.empty()) continue;
         for (std::uint32_t e = kept.list.row_start[t.from]; e < kept.list.row_start[t.from + 1];
              ++e)
-          add(slot_of_kept[kept.list.partner[e]], kept.pair_touching[e], kept.pair_springs.get(e));
+          add(a, slot_of_kept[kept.list.partner[e]], kept.pair_touching[e],
+              kept.pair_springs.get(e));
       } else {
         for (std::uint32_t e = in.pair_start[t.from]; e < in.pair_start[t.from + 1]; ++e)
-          add(slot_of_partner[e], in.pairs[e].touching, in.pairs[e].springs);
+          add(a, slot_of_partner[e], in.pairs[e].touching, in.pairs[e].springs);
+        for (std::uint32_t e = in.incoming_start[t.from]; e < in.incoming_start[t.from + 1]; ++e)
+          add(slot_of_incoming[e], a, in.incoming[e].touching, in.incoming[e].springs);
       }
     }
   };
@@ -340,27 +369,78 @@ void Solver::redistribute() {
     if (dom.owned[i])
       work[i] = 1 + (list_.row_start.empty() ? 0 : list_.row_start[i + 1] - list_.row_start[i]);
   dom.rebalance(p, work);
-  // Records go to the other ranks; the spheres this rank keeps stay in its arrays.
+  // Which ranks held each sphere before: a ghost's owner sent it each step (recv), an owned
+  // sphere went to its ghost holders (send, per sphere in rank order).
+  const std::size_t n = p.size();
+  std::vector<std::uint8_t> ghost_before(n, 0);
+  for (const std::vector<std::uint32_t>& l : dom.recv)
+    for (const std::uint32_t i : l) ghost_before[i] = 1;
+  std::vector<std::uint32_t> held_start(n + 1, 0);
+  for (const std::vector<std::uint32_t>& l : dom.send)
+    for (const std::uint32_t i : l) ++held_start[i + 1];
+  for (std::size_t i = 0; i < n; ++i) held_start[i + 1] += held_start[i];
+  std::vector<int> held_by(held_start[n]);
+  {
+    std::vector<std::uint32_t> next(held_start.begin(), held_start.end() - 1);
+    for (std::size_t d = 0; d < dom.send.size(); ++d)
+      for (const std::uint32_t i : dom.send[d]) held_by[next[i]++] = static_cast<int>(d);
+  }
+  // The entries of each sphere's partners before it (the transposed half list), listed only
+  // when some record goes out.
+  std::vector<std::uint32_t> in_start, in_entry, in_row;
+  const auto list_incoming = [&] {
+    if (!in_start.empty() || list_.row_start.empty()) return;
+    in_start.assign(n + 1, 0);
+    for (const std::uint32_t j : list_.partner) ++in_start[j + 1];
+    for (std::size_t i = 0; i < n; ++i) in_start[i + 1] += in_start[i];
+    in_entry.resize(list_.partner.size());
+    in_row.resize(list_.partner.size());
+    std::vector<std::uint32_t> next(in_start.begin(), in_start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::uint32_t e = list_.row_start[i]; e < list_.row_start[i + 1]; ++e) {
+        const std::uint32_t at = next[list_.partner[e]]++;
+        in_entry[at] = e;
+        in_row[at] = static_cast<std::uint32_t>(i);
+      }
+  };
+  // Records go to the ranks that hold an owned unit now and did not before; the units this rank
+  // held and holds still stay in its arrays.
   const int me = comm.rank();
   std::vector<std::vector<char>> to(static_cast<std::size_t>(comm.size()));
   std::vector<Slot> slots;
-  std::vector<int> targets;  // of the unit of sphere i, from its first sphere on
-  int owner = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (!dom.owned[i]) continue;
-    if (const Unit u = unit_of(p, bodies, i); u.first == i) {
-      owner = dom.unit_ranks(std::span(p.x).subspan(u.first, u.count), targets);
-      targets.push_back(owner);
-    }
+  std::vector<int> targets;
+  for (std::size_t first = 0; first < n;) {
+    const Unit u = unit_of(p, bodies, first);
+    first = u.first + u.count;
+    const bool mine = dom.owned[u.first] != 0;
+    if (!mine && !ghost_before[u.first]) continue;  // a factory's copy on a rank that drops it
+    const int owner = dom.unit_ranks(std::span(p.x).subspan(u.first, u.count), targets);
+    targets.push_back(owner);
+    const auto held_before = [&](int t) {
+      return std::find(held_by.begin() + held_start[u.first],
+                       held_by.begin() + held_start[u.first + 1],
+                       t) != held_by.begin() + held_start[u.first + 1];
+    };
     for (const int t : targets) {
       if (t == me) {
-        slots.push_back({key[i], static_cast<std::uint32_t>(i), 1, t == owner});
+        for (std::uint32_t i = u.first; i < u.first + u.count; ++i)
+          slots.push_back({key[i], i, 1, t == owner});
         continue;
       }
+      if (!mine || held_before(t)) continue;
+      list_incoming();
       std::vector<char>& out = to[static_cast<std::size_t>(t)];
-      const std::size_t at = out.size();
-      put_record(out, i, key);
-      out[at + offsetof(SphereHeader, owned)] = static_cast<char>(t == owner);
+      for (std::uint32_t i = u.first; i < u.first + u.count; ++i) {
+        const std::size_t at = out.size();
+        put_record(out, i, key);
+        out[at + offsetof(SphereHeader, owned)] = static_cast<char>(t == owner);
+        const std::uint32_t e0 = in_start.empty() ? 0 : in_start[i];
+        const std::uint32_t e1 = in_start.empty() ? 0 : in_start[i + 1];
+        put(out, e1 - e0);
+        for (std::uint32_t e = e0; e < e1; ++e)
+          put(out, PairEntry{key[in_row[e]], state_.pair_touching[in_entry[e]],
+                             state_.pair_springs.get(in_entry[e])});
+      }
     }
   }
   const std::vector<std::vector<char>> from = comm.exchange(to);
@@ -368,7 +448,7 @@ void Solver::redistribute() {
   in.walls = world_.walls.size();
   for (const std::vector<char>& bytes : from)
     for (ByteReader r(bytes); !r.done();) {
-      in.read(r);
+      in.read(r, true);
       slots.push_back({in.header.back().sphere.key, static_cast<std::uint32_t>(in.size() - 1), 0,
                        in.header.back().owned});
     }
@@ -420,7 +500,7 @@ RankResume resume_rank(World& world, Domain& domain, const SolverState& shared,
       const std::size_t first = in.size();
       do {
         in.neighbor_x.push_back(r.get<Vec3>());
-        in.read(r);
+        in.read(r, false);
       } while (in.header[first].sphere.sub == 0 &&
                in.size() - first < in.bodies[in.body_at[first]].count && !r.done());
       if (const std::uint32_t sub = in.header[first].sphere.sub;
