@@ -482,8 +482,10 @@ void Solver::step_with(const Rolling& rolling) {
     if (!rebuild_due()) force_pass(rolling, pass, true, counts);
   }
   if (rebuild_due()) {
-    // A rebuild may renumber the spheres (sort_particles), which leaves the largest
-    // displacement as it is.
+    // A rebuild may renumber the spheres (sort_particles, redistribute), which leaves the
+    // largest displacement as it is; the drift's spin axes hold unless the neighbour list was
+    // rebuilt.
+    bool spin_axes_ready = false;
     if (domain_) {
       // A decomposed run rebuilds when some rank must, as the serial run over all spheres
       // does: both decisions in one reduction (neither depends on the other's rebuild).
@@ -492,14 +494,17 @@ void Solver::step_with(const Rolling& rolling) {
       domain_->comm().sum(due);
       if (due[0] > 0) rebuild_neighbors();
       if (due[1] > 0) rebuild_mesh_candidates(t_new);
+      spin_axes_ready = due[0] == 0;
     } else {
-      if (neighbor_list_outdated(list_moved2, list_)) rebuild_neighbors();
+      const bool list_due = neighbor_list_outdated(list_moved2, list_);
+      if (list_due) rebuild_neighbors();
       if (mesh_candidates_outdated(t_new, mesh_moved2)) rebuild_mesh_candidates(t_new);
+      spin_axes_ready = !list_due;
     }
     threads = threads_for(p.size());
     begin_force_evaluation(t_new, threads);
 #pragma omp parallel num_threads(threads)
-    force_pass(rolling, pass, false, counts);
+    force_pass(rolling, pass, spin_axes_ready, counts);
   }
   end_force_evaluation(counts);
   if (meshes) {
