@@ -25,6 +25,7 @@ int mpi_ranks_from_environment() {
 struct MpiRankComm::State {
   MPI_Comm cart = MPI_COMM_NULL;
   int dims[3] = {0, 0, 0};
+  std::vector<MPI_Request> requests;  // of exchange_sized, kept between calls
 };
 
 MpiRankComm::MpiRankComm() : state_(std::make_unique<State>()) {
@@ -100,6 +101,24 @@ std::vector<std::vector<char>> MpiRankComm::exchange(const std::vector<std::vect
   return from;
 }
 
+void MpiRankComm::exchange_sized(const std::vector<std::vector<char>>& to,
+                                 std::vector<std::vector<char>>& from) {
+  // One tag: the messages between two ranks match in the order they were sent (MPI's
+  // non-overtaking rule), and every rank makes these calls in the same order.
+  constexpr int tag = 18;
+  std::vector<MPI_Request>& requests = state_->requests;
+  requests.assign(from.size() + to.size(), MPI_REQUEST_NULL);
+  for (std::size_t s = 0; s < from.size(); ++s)
+    if (!from[s].empty())
+      MPI_Irecv(from[s].data(), count_of(from[s].size()), MPI_CHAR, static_cast<int>(s), tag,
+                state_->cart, &requests[s]);
+  for (std::size_t d = 0; d < to.size(); ++d)
+    if (!to[d].empty())
+      MPI_Isend(to[d].data(), count_of(to[d].size()), MPI_CHAR, static_cast<int>(d), tag,
+                state_->cart, &requests[from.size() + d]);
+  MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+}
+
 std::vector<char> MpiRankComm::all_gather(const std::vector<char>& local) {
   const int mine = count_of(local.size());
   std::vector<int> counts(static_cast<std::size_t>(size_));
@@ -157,6 +176,10 @@ double MpiRankComm::min(double local) {
 void MpiRankComm::sum(std::span<std::uint64_t>) {}
 std::vector<std::vector<char>> MpiRankComm::exchange(const std::vector<std::vector<char>>& to) {
   return to;
+}
+void MpiRankComm::exchange_sized(const std::vector<std::vector<char>>& to,
+                                 std::vector<std::vector<char>>& from) {
+  from = to;
 }
 std::vector<char> MpiRankComm::all_gather(const std::vector<char>& local) {
   return local;

@@ -28,6 +28,8 @@ class MpiRankComm final : public RankComm {
   double min(double local) override;
   void sum(std::span<std::uint64_t> values) override;
   std::vector<std::vector<char>> exchange(const std::vector<std::vector<char>>& to) override;
+  void exchange_sized(const std::vector<std::vector<char>>& to,
+                      std::vector<std::vector<char>>& from) override;
   std::vector<char> all_gather(const std::vector<char>& local) override;
   std::vector<char> gather(const std::vector<char>& local) override;
   void grid_shape(int dims[3]) override;

@@ -2,6 +2,7 @@
 #include "dem/domain.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <limits>
 #include <utility>
 
@@ -38,20 +39,40 @@ int Domain::unit_ranks(std::span<const Vec3> x, std::vector<int>& holders) const
   return owner;
 }
 
+namespace {
+
+constexpr std::size_t kGhostSphereBytes = 5 * sizeof(Vec3);
+constexpr std::size_t kGhostBodyBytes = sizeof(Quaternion) + 6 * sizeof(Vec3);
+
+}  // namespace
+
 void Domain::exchange_ghosts(Particles& p, Bodies& b) {
-  std::vector<std::vector<char>> to(send.size());
+  // Each side knows the sizes from its lists, so the buffers are sized once and no count
+  // travels.
+  ghosts_out_.resize(send.size());
+  ghosts_in_.resize(recv.size());
   for (std::size_t d = 0; d < send.size(); ++d) {
+    std::vector<char>& out = ghosts_out_[d];
+    out.resize(send[d].size() * kGhostSphereBytes + send_bodies[d].size() * kGhostBodyBytes);
+    char* at = out.data();
+    const auto write = [&at](const auto& value) {
+      std::memcpy(at, &value, sizeof(value));
+      at += sizeof(value);
+    };
     for (const std::uint32_t i : send[d])
-      for (const Vec3& value : {p.x[i], p.v[i], p.omega[i], p.force[i], p.torque[i]})
-        put(to[d], value);
+      for (const Vec3& value : {p.x[i], p.v[i], p.omega[i], p.force[i], p.torque[i]}) write(value);
     for (const std::uint32_t k : send_bodies[d]) {
-      put(to[d], b.q[k]);
+      write(b.q[k]);
       for (const Vec3& value :
            {b.x[k], b.v[k], b.angular_momentum[k], b.omega[k], b.force[k], b.torque[k]})
-        put(to[d], value);
+        write(value);
     }
   }
-  const std::vector<std::vector<char>> from = comm_.exchange(to);
+  for (std::size_t s = 0; s < recv.size(); ++s)
+    ghosts_in_[s].resize(recv[s].size() * kGhostSphereBytes +
+                         recv_bodies[s].size() * kGhostBodyBytes);
+  comm_.exchange_sized(ghosts_out_, ghosts_in_);
+  const std::vector<std::vector<char>>& from = ghosts_in_;
   for (std::size_t s = 0; s < recv.size(); ++s) {
     ByteReader in(from[s]);
     for (const std::uint32_t i : recv[s])

@@ -126,6 +126,7 @@ class Domain {
   std::uint32_t sort_every_;
   std::uint64_t particles_;
   std::uint64_t owned_now_ = 0, owned_sphere_steps_ = 0, accounted_step_ = 0;
+  std::vector<std::vector<char>> ghosts_out_, ghosts_in_;  // exchange_ghosts' buffers, per rank
 };
 
 }  // namespace chutewear

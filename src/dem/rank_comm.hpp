@@ -24,6 +24,12 @@ class RankComm {
   virtual void sum(std::span<std::uint64_t> values) = 0;
   /// Sends to[d] to rank d and returns what each rank sent to this one (from[s] from rank s).
   virtual std::vector<std::vector<char>> exchange(const std::vector<std::vector<char>>& to) = 0;
+  /// Sends to[d] to rank d and receives from[s] from rank s, sized by the caller to the bytes
+  /// rank s sends this one (both sides know them, as the ghost lists tell), by messages between
+  /// the ranks that have bytes for each other only: no count is exchanged, and ranks with
+  /// nothing for each other do not wait on each other.
+  virtual void exchange_sized(const std::vector<std::vector<char>>& to,
+                              std::vector<std::vector<char>>& from) = 0;
   /// Every rank's bytes, in rank order, on every rank.
   virtual std::vector<char> all_gather(const std::vector<char>& local) = 0;
   /// Every rank's bytes, in rank order, on rank 0 (empty elsewhere).

@@ -19,6 +19,10 @@ class SoloComm final : public RankComm {
   std::vector<std::vector<char>> exchange(const std::vector<std::vector<char>>& to) override {
     return to;
   }
+  void exchange_sized(const std::vector<std::vector<char>>& to,
+                      std::vector<std::vector<char>>& from) override {
+    from = to;
+  }
   std::vector<char> all_gather(const std::vector<char>& local) override { return local; }
   std::vector<char> gather(const std::vector<char>& local) override { return local; }
   void grid_shape(int dims[3]) override { dims[0] = dims[1] = dims[2] = 1; }
