@@ -401,8 +401,8 @@ void drift_clump(Bodies& b, std::size_t k, double dt) {
 
 }  // namespace
 
-void Solver::step() {
-  std::visit([this](const auto& rolling) { step_with(rolling); }, world_.rolling);
+void Solver::step(std::span<std::uint64_t> also_sum) {
+  std::visit([&](const auto& rolling) { step_with(rolling, also_sum); }, world_.rolling);
 }
 
 void Solver::begin_force_evaluation(double time, int threads) {
@@ -430,7 +430,7 @@ void Solver::end_force_evaluation(const ContactCounts& counts) {
 // evaluates the forces in a second region; so does every step of a decomposed run, whose
 // decision and commit need the other ranks.
 template <class Rolling>
-void Solver::step_with(const Rolling& rolling) {
+void Solver::step_with(const Rolling& rolling, std::span<std::uint64_t> also_sum) {
   Particles& p = world_.particles;
   Bodies& b = world_.bodies;
   const double dt = settings_.dt;
@@ -488,10 +488,13 @@ void Solver::step_with(const Rolling& rolling) {
     bool spin_axes_ready = false;
     if (domain_) {
       // A decomposed run rebuilds when some rank must, as the serial run over all spheres
-      // does: both decisions in one reduction (neither depends on the other's rebuild).
-      std::uint64_t due[2] = {neighbor_list_outdated(list_moved2, list_),
-                              mesh_candidates_outdated(t_new, mesh_moved2)};
+      // does: both decisions in one reduction (neither depends on the other's rebuild), with
+      // the caller's flags.
+      std::vector<std::uint64_t> due{neighbor_list_outdated(list_moved2, list_),
+                                     mesh_candidates_outdated(t_new, mesh_moved2)};
+      due.insert(due.end(), also_sum.begin(), also_sum.end());
       domain_->comm().sum(due);
+      std::copy(due.begin() + 2, due.end(), also_sum.begin());
       if (due[0] > 0) rebuild_neighbors();
       if (due[1] > 0) rebuild_mesh_candidates(t_new);
       spin_axes_ready = due[0] == 0;

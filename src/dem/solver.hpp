@@ -102,8 +102,10 @@ class Solver {
   Solver(World& world, SolverSettings settings, SolverState state,
          const std::vector<Vec3>& neighbor_positions, Domain* domain = nullptr);
 
-  /// Advances one time step.
-  void step();
+  /// Advances one time step. Decomposed runs: the caller's `also_sum` are summed over the ranks
+  /// in the step's own reduction (its rebuild decisions), so that a run loop's flags cost no
+  /// all-reduce of their own; a serial run leaves them as they are.
+  void step(std::span<std::uint64_t> also_sum = {});
   /// Call after appending particles to the world (between steps): gives them contact state
   /// and rebuilds the lists. They must not overlap anything (a factory guarantees it); their
   /// first force is their weight. Decomposed: every rank appends the same ones and calls it.
@@ -181,7 +183,7 @@ class Solver {
     bool commit;             ///< the wall records are committed in the region (serial, meshes)
   };
   template <class Rolling>
-  void step_with(const Rolling& rolling);
+  void step_with(const Rolling& rolling, std::span<std::uint64_t> also_sum);
   /// Evaluates the initial forces at `time`: no spring advances, no kick, no wear recorded.
   void compute_forces(double time);
   /// Before a force evaluation's parallel region of `threads` threads: the mesh poses at

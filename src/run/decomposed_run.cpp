@@ -5,6 +5,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -340,18 +341,24 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
     return comm.any(steady);
   };
   double particle_steps = 0.0;  // Σ particles over the steps run (the count may change)
+  // A stop asked on some rank, and rank 0's wall clock asking for a checkpoint: summed over the
+  // ranks in each step's own reduction (Solver::step), the stop acted on before the next step;
+  // once here before the first.
+  const auto local_flags = [&]() -> std::array<std::uint64_t, 2> {
+    return {options.stop && options.stop->load() ? 1u : 0u,
+            root && Clock::now() - last_checkpoint > wall_interval ? 1u : 0u};
+  };
+  std::array<std::uint64_t, 2> flags = local_flags();
+  comm.sum(flags);
   while (solver.step_count() < total_steps) {
-    // One reduction: a stop asked on some rank, and rank 0's wall clock asking for a checkpoint.
-    std::uint64_t flags[2] = {options.stop && options.stop->load() ? 1u : 0u,
-                              root && Clock::now() - last_checkpoint > wall_interval ? 1u : 0u};
-    comm.sum(flags);
     if (flags[0] > 0) {
       interrupted = true;
       break;
     }
+    flags = local_flags();
     if (!sources.empty()) sources.apply(solver, c.world, diag, {}, &domain);
     particle_steps += static_cast<double>(domain.global_particles());
-    solver.step();
+    solver.step(flags);
     domain.exchange_ghosts(c.world.particles, c.world.bodies);
     if (solver.step_count() % c.outputs.trace_every_steps == 0) trace();
     bool row_written = false;
