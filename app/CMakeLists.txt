@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 target_sources(chutewear_cli PRIVATE main.cpp run_command.cpp fem_command.cpp report_command.cpp
                                      sweep_command.cpp child_process.cpp mpi_work_queue.cpp
-                                     calibrate_command.cpp omp_wait_policy.cpp mpi_rank_comm.cpp)
+                                     calibrate_command.cpp runtime_environment.cpp mpi_rank_comm.cpp)
 # MPI (found in the top CMakeLists.txt) for `mpirun chutewear sweep` and `mpirun chutewear run`;
 # without it a sweep runs on one machine and a run over several ranks is refused, both saying so.
 if(MPI_CXX_FOUND)

@@ -9,9 +9,9 @@
 
 #include "app/calibrate_command.hpp"
 #include "app/fem_command.hpp"
-#include "app/omp_wait_policy.hpp"
 #include "app/report_command.hpp"
 #include "app/run_command.hpp"
+#include "app/runtime_environment.hpp"
 #include "app/sweep_command.hpp"
 #include "core/error.hpp"
 #include "dem/parallel.hpp"
@@ -48,7 +48,7 @@ const CLI::Validator kPositiveSeconds(
 
 int main(int argc, char** argv) {
   using namespace chutewear::app;
-  ensure_wait_policy(argv);
+  ensure_runtime_environment(argv);
   CLI::App cli{"chutewear: DEM–FEM simulation of conveyor transfer-chute wear"};
   cli.require_subcommand(1);
 

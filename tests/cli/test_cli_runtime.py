@@ -76,6 +76,36 @@ class Threads(unittest.TestCase):
         self.assertEqual(spin_count(OMP_WAIT_POLICY="ACTIVE"), "30000000000")
         self.assertEqual(spin_count(GOMP_SPINCOUNT="10000"), "10000")
 
+    def test_program_starts_no_blas_thread_pool(self):
+        """OpenBLAS starts a thread per core when it loads, which spin in sched_yield and are
+        never used (CHOLMOD runs its BLAS on one thread). The program sets
+        OPENBLAS_NUM_THREADS=1 before its libraries load: a one-thread run is one thread; a
+        user's own setting is kept."""
+        if len(os.sched_getaffinity(0)) < 2:
+            self.skipTest("needs 2 or more cores for OpenBLAS to start a pool")
+
+        def running(**env):
+            with tempfile.TemporaryDirectory() as d:
+                case = long_tiny(d)
+                out = os.path.join(d, "out")
+                environment = {k: v for k, v in os.environ.items() if k != "OPENBLAS_NUM_THREADS"}
+                environment.update(env)
+                proc = subprocess.Popen([BIN, "run", case, "--out", out, "--threads", "1",
+                                         "--quiet"], env=environment,
+                                        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                try:
+                    wait_for(self, proc, os.path.join(out, "timeseries.csv"))
+                    with open(f"/proc/{proc.pid}/environ", "rb") as f:
+                        variables = dict(v.split(b"=", 1) for v in f.read().split(b"\0") if v)
+                    return (variables.get(b"OPENBLAS_NUM_THREADS"),
+                            len(os.listdir(f"/proc/{proc.pid}/task")))
+                finally:
+                    proc.kill()
+                    proc.wait()
+
+        self.assertEqual(running(), (b"1", 1))
+        self.assertEqual(running(OPENBLAS_NUM_THREADS="2")[0], b"2")
+
     def test_default_thread_count_follows_the_affinity_mask(self):
         """A process bound to one core (taskset, a batch system) runs one thread by default."""
         if len(os.sched_getaffinity(0)) < 2:
