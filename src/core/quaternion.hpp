@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/mat3.hpp"
+#include "core/sin_cos.hpp"
 #include "core/vec3.hpp"
 
 namespace chutewear {
@@ -65,8 +66,9 @@ constexpr Vec3 rotate_inverse(const Quaternion& q, const Vec3& v) {
 inline Quaternion from_axis_angle(const Vec3& axis, double angle) {
   const double n = norm(axis);
   if (n == 0.0) return {};
-  const double s = std::sin(0.5 * angle) / n;
-  return {std::cos(0.5 * angle), axis.x * s, axis.y * s, axis.z * s};
+  const SinCos half = sin_cos(0.5 * angle);
+  const double s = half.sin / n;
+  return {half.cos, axis.x * s, axis.y * s, axis.z * s};
 }
 
 /// The rotation matrix R of a unit quaternion: R v = rotate(q, v).

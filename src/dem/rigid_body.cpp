@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "core/sin_cos.hpp"
+
 namespace chutewear {
 namespace {
 
@@ -12,8 +14,11 @@ namespace {
 // L_body ← R_k(−φ) L_body, which keeps L_world = R(q) L_body fixed. L_k itself is unchanged.
 void rotate_about_body_axis(int k, double tau, const Vec3& inv_inertia, Quaternion& q, Vec3& l) {
   const double phi = tau * l[k] * inv_inertia[k];
-  const double c = std::cos(phi), s = std::sin(phi);
-  const double ch = std::cos(0.5 * phi), sh = std::sin(0.5 * phi);
+  // One sine and cosine, of φ/2; those of φ from the double-angle formulas (1 − 2 sin² keeps
+  // the small angle's cosine to the last bit).
+  const SinCos half = sin_cos(0.5 * phi);
+  const double ch = half.cos, sh = half.sin;
+  const double c = 1.0 - 2.0 * sh * sh, s = 2.0 * sh * ch;
   const int i = (k + 1) % 3, j = (k + 2) % 3;  // (i, j, k) cyclic: R_k turns i towards j
   const double li = l[i], lj = l[j];
   l[i] = c * li + s * lj;

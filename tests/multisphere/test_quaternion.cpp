@@ -6,6 +6,7 @@
 #include <random>
 
 #include "core/quaternion.hpp"
+#include "core/sin_cos.hpp"
 
 namespace chutewear {
 namespace {
@@ -65,6 +66,36 @@ TEST(Quaternion, MatrixRoundTripIncludingHalfTurns) {
     EXPECT_NEAR(p.x, s * q.x, 10 * kTol);
     EXPECT_NEAR(p.y, s * q.y, 10 * kTol);
     EXPECT_NEAR(p.z, s * q.z, 10 * kTol);
+  }
+}
+
+// Units in the last place between a and b (a, b finite, of one sign).
+double ulps_apart(double a, double b) {
+  return std::abs(a - b) / (std::nextafter(std::abs(b), INFINITY) - std::abs(b));
+}
+
+// The small-angle series agree with the library to within one unit in the last place, over
+// angles from 1e-12 rad to the series' bound 0.1 rad of either sign; above it they are the
+// library's.
+TEST(SinCos, WithinOneUlpOfTheLibraryAndItAboveTheSeriesBound) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> exponent(-12.0, -1.0), uniform(-0.1, 0.1);
+  double worst_sin = 0.0, worst_cos = 0.0;
+  for (int n = 0; n < 200000; ++n) {
+    double a = n % 2 == 0 ? uniform(rng) : std::pow(10.0, exponent(rng));
+    if (n % 4 == 1) a = -a;
+    if (a == 0.0) continue;
+    const SinCos sc = sin_cos(a);
+    worst_sin = std::max(worst_sin, ulps_apart(sc.sin, std::sin(a)));
+    worst_cos = std::max(worst_cos, ulps_apart(sc.cos, std::cos(a)));
+  }
+  EXPECT_LE(worst_sin, 1.0);
+  EXPECT_LE(worst_cos, 1.0);
+  EXPECT_EQ(sin_cos(0.0).sin, 0.0);
+  EXPECT_EQ(sin_cos(0.0).cos, 1.0);
+  for (const double a : {0.1, -0.1, 0.5, 3.0, -100.0}) {
+    EXPECT_EQ(sin_cos(a).sin, std::sin(a));
+    EXPECT_EQ(sin_cos(a).cos, std::cos(a));
   }
 }
 
