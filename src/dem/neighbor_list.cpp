@@ -87,6 +87,11 @@ struct Slot {
   double radius;
 };
 
+// Rows of the 3×3×3 neighbourhood that can hold slots after a sphere's own (cell order is
+// z-major, then y): the own row and the next in the own plane, then the three of the plane
+// above.
+constexpr std::size_t kForwardRows = 5;
+
 struct Grid {
   Vec3 lo;
   double inv_cell = 0.0;
@@ -188,7 +193,7 @@ void lay_out_grid(std::size_t n, double skin, std::size_t parts, Workspace& ws) 
 void scan_block(const Grid& g, double skin, std::size_t begin, std::size_t end,
                 std::vector<IndexPair>& row, std::vector<IndexPair>& out) {
   out.clear();
-  std::array<std::pair<std::uint32_t, std::uint32_t>, 9> runs;
+  std::array<std::pair<std::uint32_t, std::uint32_t>, kForwardRows> runs;
   std::size_t n_runs = 0, cell = std::numeric_limits<std::size_t>::max();
   for (std::size_t s = begin; s < end; ++s) {
     const Slot& p = g.slot[s];
@@ -200,8 +205,8 @@ void scan_block(const Grid& g, double skin, std::size_t begin, std::size_t end,
       std::size_t candidates = 0;
       const std::size_t x_lo = static_cast<std::size_t>(std::max(cx - 1, 0));
       const std::size_t x_hi = static_cast<std::size_t>(std::min(cx + 1, g.nx - 1));
-      for (int dz = std::max(cz - 1, 0); dz <= std::min(cz + 1, g.nz - 1); ++dz) {
-        for (int dy = std::max(cy - 1, 0); dy <= std::min(cy + 1, g.ny - 1); ++dy) {
+      for (int dz = cz; dz <= std::min(cz + 1, g.nz - 1); ++dz) {
+        for (int dy = dz == cz ? cy : std::max(cy - 1, 0); dy <= std::min(cy + 1, g.ny - 1); ++dy) {
           const std::size_t row_cell = (static_cast<std::size_t>(dz) * g.ny + dy) * g.nx;
           runs[n_runs] = {g.cell_start[row_cell + x_lo], g.cell_start[row_cell + x_hi + 1]};
           candidates += runs[n_runs].second - runs[n_runs].first;
