@@ -201,8 +201,11 @@ template <class Rolling, class History>
   const double ft_max = p.mu_s * fn_compressive;
   const double ft_len2 = norm2(ft);
   if (ft_len2 > ft_max * ft_max) {
-    ft *= ft_max / std::sqrt(ft_len2);
-    h.shear = ft * (-1.0 / st);
+    // ft_max/|Ft| and 1/St from one division.
+    const double ft_len = std::sqrt(ft_len2);
+    const double inv_len_st = 1.0 / (ft_len * st);
+    ft *= ft_max * st * inv_len_st;
+    h.shear = ft * (-ft_len * inv_len_st);
     r.sliding = true;
   }
   r.tangential_force = ft;

@@ -601,6 +601,7 @@ void Solver::own_contacts(const Rolling& rolling, double dt, std::size_t begin, 
   for (std::size_t i = begin; i < end; ++i) {
     const Vec3 xi = p.x[i];
     const double ri = p.radius[i];
+    const double mi = p.mass[i];
     Vec3 f{}, t{};
     for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
       const std::uint32_t j = list_.partner[k];
@@ -622,8 +623,13 @@ void Solver::own_contacts(const Rolling& rolling, double dt, std::size_t begin, 
       ContactFrame c;
       c.n = d * (1.0 / dist);
       c.overlap = r_sum - dist;
-      c.r_eff = ri * rj / r_sum;
-      c.m_eff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
+      // R* = ri rj / (ri + rj) and m* = mi mj / (mi + mj) (PHYSICS.md A1) from one division:
+      // the divider, not the multipliers, bounds this kernel.
+      const double mj = p.mass[j];
+      const double m_sum = mi + mj;
+      const double inv_sums = 1.0 / (r_sum * m_sum);
+      c.r_eff = (ri * rj) * m_sum * inv_sums;
+      c.m_eff = (mi * mj) * r_sum * inv_sums;
       // Contact point in the middle of the overlap (PHYSICS.md A4: cri = ri − δ/2).
       c.lever_i = ri - 0.5 * c.overlap;
       c.lever_j = rj - 0.5 * c.overlap;
