@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "core/error.hpp"
@@ -74,32 +76,46 @@ void counting_sort(ForPart for_part, std::size_t key_count, std::vector<std::uin
   });
 }
 
+// Sorts a row of the list ascending. A row holds a few partners (~2–10): an insertion sort does
+// it in fewer steps than std::sort's dispatch; long rows (spheres far larger than the rest) go
+// to std::sort.
+void sort_row(std::uint32_t* first, std::uint32_t* last) {
+  if (last - first > 32) {
+    std::sort(first, last);
+    return;
+  }
+  for (std::uint32_t* i = first + 1; i < last; ++i) {
+    const std::uint32_t v = *i;
+    std::uint32_t* j = i;
+    for (; j > first && *(j - 1) > v; --j) *j = *(j - 1);
+    *j = v;
+  }
+}
+
 // A candidate pair of particle indices, lower < higher.
 struct IndexPair {
   std::uint32_t lower;
   std::uint32_t higher;
 };
 
-// A sphere as the pair scan reads it, stored in cell order so that a cell's spheres are
-// contiguous.
-struct Slot {
-  Vec3 x;
-  double radius;
-};
-
 // Rows of the 3×3×3 neighbourhood that can hold slots after a sphere's own (cell order is
 // z-major, then y): the own row and the next in the own plane, then the three of the plane
 // above.
 constexpr std::size_t kForwardRows = 5;
+// Spheres in those rows from which a cell's candidates are gathered into contiguous arrays
+// (CellCandidates); fewer are tested where they lie.
+constexpr std::size_t kGatherFrom = 32;
 
 struct Grid {
   Vec3 lo;
   double inv_cell = 0.0;
   int nx = 1, ny = 1, nz = 1;
   std::vector<std::uint32_t> cell_start;  // size cells + 1
-  std::vector<std::uint32_t> items;       // particle indices sorted by cell, ascending within
-  std::vector<Slot> slot;                 // slot[s]: the sphere items[s]
-  std::vector<std::uint32_t> body;        // body[s]: the body of items[s]
+  // The spheres in cell order (slots), so that a cell's spheres are contiguous, as a structure
+  // of arrays: slot s holds sphere items[s], its position (x, y, z)[s], radius[s], body[s].
+  std::vector<std::uint32_t> items;  // particle indices sorted by cell, ascending within
+  std::vector<double> x, y, z, radius;
+  std::vector<std::uint32_t> body;
 
   // Clamped as a double, then converted: far from `lo` the cell number exceeds an int (and
   // v − lo may overflow to inf), which a conversion first would make undefined.
@@ -184,21 +200,52 @@ void lay_out_grid(std::size_t n, double skin, std::size_t parts, Workspace& ws) 
   ws.local.resize(std::max(ws.local.size(), n_cells));
 }
 
+// The spheres a cell's spheres are tested against, gathered once per cell: the slots of the
+// rows of its neighbourhood that follow its own (kForwardRows), in slot order, so that a
+// sphere's distance tests run as one loop over contiguous data that the compiler vectorises,
+// whatever the length of each row. The own row comes first.
+struct CellCandidates {
+  std::vector<double> x, y, z, radius;
+  std::vector<std::uint32_t> item, body;
+  std::vector<std::uint8_t> keep;  // the test's outcome per candidate
+  std::size_t size = 0;
+
+  void gather(const Grid& g, std::uint32_t first, std::uint32_t last) {
+    const auto copy = [&](const auto& from, auto& to) {
+      std::copy(from.begin() + first, from.begin() + last, to.begin() + size);
+    };
+    copy(g.x, x);
+    copy(g.y, y);
+    copy(g.z, z);
+    copy(g.radius, radius);
+    copy(g.items, item);
+    copy(g.body, body);
+    size += last - first;
+  }
+  void reserve(std::size_t n) {
+    if (x.size() >= n) return;
+    for (std::vector<double>* v : {&x, &y, &z, &radius}) v->resize(2 * n);
+    for (std::vector<std::uint32_t>* v : {&item, &body}) v->resize(2 * n);
+    keep.resize(2 * n + 8);
+  }
+};
+
 // The pairs of slots [begin, end) of the cell-ordered spheres (step 3 of the build): each
 // unordered pair is tested once, from its lower slot, against the slots after it in its 3×3×3
 // neighbourhood (half the distance tests of a scan of the whole neighbourhood), and written as
 // (lower, higher) particle index. Scanning in cell order keeps the neighbourhood of consecutive
 // spheres in cache; the three cells of a row of the neighbourhood are consecutive, so their
-// spheres are one contiguous run of slots. `row` is the calling thread's scratch.
+// spheres are one contiguous run of slots. `cand` is the calling thread's scratch.
 void scan_block(const Grid& g, double skin, std::size_t begin, std::size_t end,
-                std::vector<IndexPair>& row, std::vector<IndexPair>& out) {
+                CellCandidates& cand, std::vector<IndexPair>& out) {
   out.clear();
   std::array<std::pair<std::uint32_t, std::uint32_t>, kForwardRows> runs;
   std::size_t n_runs = 0, cell = std::numeric_limits<std::size_t>::max();
+  bool gathered = false;
   for (std::size_t s = begin; s < end; ++s) {
-    const Slot& p = g.slot[s];
+    const Vec3 p{g.x[s], g.y[s], g.z[s]};
     int cx, cy, cz;
-    const std::size_t c = g.cell_of(p.x, cx, cy, cz);
+    const std::size_t c = g.cell_of(p, cx, cy, cz);
     if (c != cell) {
       cell = c;
       n_runs = 0;
@@ -213,26 +260,61 @@ void scan_block(const Grid& g, double skin, std::size_t begin, std::size_t end,
           ++n_runs;
         }
       }
-      if (row.size() < candidates) row.resize(2 * candidates);
-    }
-    const double reach = p.radius + skin;
-    const std::uint32_t own = g.body[s];
-    const std::uint32_t self = g.items[s];
-    const auto after_self = static_cast<std::uint32_t>(s + 1);
-    std::size_t found = 0;
-    for (std::size_t r = 0; r < n_runs; ++r) {
-      for (std::uint32_t t = std::max(runs[r].first, after_self); t < runs[r].second; ++t) {
-        const Slot& q = g.slot[t];
-        const double cut = reach + q.radius;
-        const std::uint32_t j = g.items[t];
-        // Branch-free: the candidate is always written, and kept by advancing the count.
-        const bool keep =
-            (norm2(q.x - p.x) < cut * cut) & ((own == kFreeBody) | (g.body[t] != own));
-        row[found] = {std::min(self, j), std::max(self, j)};
-        found += keep;
+      cand.reserve(candidates);
+      // A sparse neighbourhood is scanned in place: gathering it would cost more than its
+      // tests.
+      gathered = candidates >= kGatherFrom;
+      if (gathered) {
+        cand.size = 0;
+        for (std::size_t r = 0; r < n_runs; ++r) cand.gather(g, runs[r].first, runs[r].second);
       }
     }
-    out.insert(out.end(), row.begin(), row.begin() + static_cast<std::ptrdiff_t>(found));
+    const double reach = g.radius[s] + skin;
+    const std::uint32_t own = g.body[s];
+    const bool free_body = own == kFreeBody;
+    const std::uint32_t self = g.items[s];
+    if (!gathered) {
+      const auto after_self = static_cast<std::uint32_t>(s + 1);
+      for (std::size_t r = 0; r < n_runs; ++r) {
+        for (std::uint32_t t = std::max(runs[r].first, after_self); t < runs[r].second; ++t) {
+          const Vec3 d{g.x[t] - p.x, g.y[t] - p.y, g.z[t] - p.z};
+          const double cut = reach + g.radius[t];
+          if ((norm2(d) < cut * cut) & (free_body | (g.body[t] != own))) {
+            const std::uint32_t j = g.items[t];
+            out.push_back({std::min(self, j), std::max(self, j)});
+          }
+        }
+      }
+      continue;
+    }
+    // The own row holds the sphere (candidate 0 is its first slot): the candidates after it
+    // start at its successor's place.
+    const std::size_t first = s + 1 - runs[0].first;
+    const std::size_t last = cand.size;
+    const double* const x = cand.x.data();
+    const double* const y = cand.y.data();
+    const double* const z = cand.z.data();
+    const double* const radius = cand.radius.data();
+    const std::uint32_t* const body = cand.body.data();
+    std::uint8_t* const keep = cand.keep.data();
+    // |xq − xp|² summed as norm2 sums it, so the list is the scalar test's to the bit.
+    for (std::size_t k = first; k < last; ++k) {
+      const double dx = x[k] - p.x, dy = y[k] - p.y, dz = z[k] - p.z;
+      const double cut = reach + radius[k];
+      keep[k] = static_cast<std::uint8_t>((dx * dx + dy * dy + dz * dz < cut * cut) &
+                                          (free_body | (body[k] != own)));
+    }
+    // Few candidates are kept (1 in 5 to 1 in 20): eight outcomes at a time are read as one
+    // word, and only its set bytes are visited (the bytes past `last` are zero).
+    std::fill(keep + last, keep + last + 8, std::uint8_t{0});
+    for (std::size_t k = first; k < last; k += 8) {
+      std::uint64_t word;
+      std::memcpy(&word, keep + k, sizeof word);
+      for (; word != 0; word &= word - 1) {
+        const std::uint32_t j = cand.item[k + static_cast<std::size_t>(std::countr_zero(word)) / 8];
+        out.push_back({std::min(self, j), std::max(self, j)});
+      }
+    }
   }
 }
 
@@ -264,7 +346,7 @@ void build_neighbor_list(const std::vector<Vec3>& x, const std::vector<double>& 
   ws.local.resize(std::max(ws.local.size(), n));
   ws.cell_index.resize(n);
   g.items.resize(n);
-  g.slot.resize(n);
+  for (std::vector<double>* v : {&g.x, &g.y, &g.z, &g.radius}) v->resize(n);
   g.body.resize(n);
   out.x_at_build.resize(n);
   out.row_start.resize(n + 1);
@@ -314,17 +396,21 @@ void build_neighbor_list(const std::vector<Vec3>& x, const std::vector<double>& 
           g.cell_start, [] {},
           [&](std::uint32_t i, std::uint32_t s) {
             g.items[s] = i;
-            g.slot[s] = {x[i], radius[i]};
+            g.x[s] = x[i].x;
+            g.y[s] = x[i].y;
+            g.z[s] = x[i].z;
+            g.radius[s] = radius[i];
             g.body[s] = body.empty() ? kFreeBody : body[i];
           });
 #pragma omp barrier
       // Step 3: the slots are cut into fixed blocks, scanned by the threads in any order.
-      std::vector<IndexPair> row;  // candidates of one sphere, written before they are tested
+      // Each thread's scratch, kept from one build to the next (see Workspace).
+      thread_local CellCandidates cand;
       const std::ptrdiff_t n_blocks_signed = static_cast<std::ptrdiff_t>(n_blocks);
 #pragma omp for schedule(dynamic, 1)
       for (std::ptrdiff_t b = 0; b < n_blocks_signed; ++b) {
         const std::size_t begin = static_cast<std::size_t>(b) * block_size;
-        scan_block(g, skin, begin, std::min(n, begin + block_size), row,
+        scan_block(g, skin, begin, std::min(n, begin + block_size), cand,
                    ws.block_pairs[static_cast<std::size_t>(b)]);
       }
       // Step 4: the pairs in rows by their lower index (a counting sort over the blocks in
@@ -347,8 +433,7 @@ void build_neighbor_list(const std::vector<Vec3>& x, const std::vector<double>& 
       const std::ptrdiff_t n_signed = static_cast<std::ptrdiff_t>(n);
 #pragma omp for schedule(static)
       for (std::ptrdiff_t i = 0; i < n_signed; ++i)
-        std::sort(out.partner.begin() + out.row_start[i],
-                  out.partner.begin() + out.row_start[i + 1]);
+        sort_row(out.partner.data() + out.row_start[i], out.partner.data() + out.row_start[i + 1]);
       // Step 5: the transpose, by a counting sort on the partner; i stays ascending in each row.
       const std::size_t m = out.partner.size();
       const auto entries_of_part = [&](std::size_t u, std::size_t us, auto&& f) {

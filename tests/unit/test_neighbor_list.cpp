@@ -99,6 +99,34 @@ TEST(NeighborList, LeavesOutPairsOfOneClumpAndEqualsBruteForce) {
   }
 }
 
+// The scan tests a dense neighbourhood from candidates gathered into contiguous arrays and a
+// sparse one in place (neighbor_list.cpp, kGatherFrom): a packed heap of clumps beside a thin
+// cloud of free spheres takes both ways, and both must give the reference's pairs, the clump
+// rule included.
+TEST(NeighborList, DenseHeapBesideSparseCloudEqualsBruteForce) {
+  ClumpCloud c = random_clumps(500, 21, 0.015);  // ~1 400 spheres in 15 × 15 × 4.5 mm
+  const std::size_t dense = c.body.size();
+  std::uint64_t seed = 22;
+  for (int k = 0; k < 400; ++k) {
+    c.cloud.x.push_back(
+        {0.02 + 0.1 * uniform01(seed), 0.1 * uniform01(seed), 0.03 * uniform01(seed)});
+    c.cloud.r.push_back(0.001 + 0.001 * uniform01(seed));
+    c.body.push_back(kFreeBody);
+  }
+  for (double skin : {0.0, 0.001}) {
+    NeighborList l;
+    build_neighbor_list(c.cloud.x, c.cloud.r, skin, l, c.body);
+    const auto expected = brute_force_pairs(c.cloud.x, c.cloud.r, skin, c.body);
+    EXPECT_EQ(as_pairs(l), expected) << "skin " << skin;
+    std::size_t in_heap = 0, in_cloud = 0;
+    for (const auto& [i, j] : expected) (j < dense ? in_heap : in_cloud) += 1;
+    // Far more than kGatherFrom candidates around a heap sphere, a few around a cloud one.
+    ASSERT_GT(in_heap, 20 * dense);
+    ASSERT_GT(in_cloud, 10u);
+    ASSERT_LT(in_cloud, c.body.size() - dense);
+  }
+}
+
 TEST(NeighborList, TransposeListsEveryPairOnceInOrder) {
   const Cloud c = random_cloud(800, 0.001, 0.003, 9, 0.05);
   NeighborList l;
