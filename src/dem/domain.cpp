@@ -28,14 +28,15 @@ Domain::Domain(RankComm& comm, DomainGrid grid, double halo, std::uint32_t sort_
 
 int Domain::unit_ranks(std::span<const Vec3> x, std::vector<int>& holders) const {
   const int owner = grid_.owner(x.front());
+  // Every box near a sphere of the unit (its own box included), but the owner's: no allocation
+  // (the caller's vector) and, for a free sphere, no sort.
   holders.clear();
-  for (const Vec3& s : x) {
-    for (const int r : grid_.ghost_ranks(s, halo_))
-      if (r != owner) holders.push_back(r);
-    if (const int r = grid_.owner(s); r != owner) holders.push_back(r);
+  for (const Vec3& s : x) grid_.ranks_near(s, halo_, holders);
+  if (x.size() > 1) {
+    std::sort(holders.begin(), holders.end());
+    holders.erase(std::unique(holders.begin(), holders.end()), holders.end());
   }
-  std::sort(holders.begin(), holders.end());
-  holders.erase(std::unique(holders.begin(), holders.end()), holders.end());
+  holders.erase(std::remove(holders.begin(), holders.end(), owner), holders.end());
   return owner;
 }
 

@@ -16,19 +16,23 @@ int DomainGrid::owner(const Vec3& x) const {
   return rank_of(box(0, x[0]), box(1, x[1]), box(2, x[2]));
 }
 
-std::vector<int> DomainGrid::ghost_ranks(const Vec3& x, double halo) const {
+void DomainGrid::ranks_near(const Vec3& x, double halo, std::vector<int>& out) const {
   std::array<int, 3> first{}, last{};
   for (int d = 0; d < 3; ++d) {
     first[d] = box(d, x[d] - halo);
     last[d] = box(d, x[d] + halo);
   }
-  const int self = owner(x);
-  std::vector<int> out;
+  // Ascending: the loops run in rank order. The box of x lies in the range (box is monotone).
   for (int a = first[0]; a <= last[0]; ++a)
     for (int b = first[1]; b <= last[1]; ++b)
-      for (int c = first[2]; c <= last[2]; ++c)
-        if (const int r = rank_of(a, b, c); r != self) out.push_back(r);
-  return out;  // ascending: the loops run in rank order
+      for (int c = first[2]; c <= last[2]; ++c) out.push_back(rank_of(a, b, c));
+}
+
+std::vector<int> DomainGrid::ghost_ranks(const Vec3& x, double halo) const {
+  std::vector<int> out;
+  ranks_near(x, halo, out);
+  out.erase(std::remove(out.begin(), out.end(), owner(x)), out.end());
+  return out;
 }
 
 DomainGrid make_domain_grid(const Vec3& lo, const Vec3& hi, std::array<int, 3> dims) {

@@ -25,6 +25,9 @@ struct DomainGrid {
   /// The ranks other than owner(x) whose box comes within `halo` of x in every axis (a cube
   /// around x), ascending.
   std::vector<int> ghost_ranks(const Vec3& x, double halo) const;
+  /// Appends to `out` every rank whose box comes within `halo` of x in every axis, owner(x)
+  /// included, ascending.
+  void ranks_near(const Vec3& x, double halo, std::vector<int>& out) const;
 
  private:
   int box(int axis, double coordinate) const;
