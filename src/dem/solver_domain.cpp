@@ -127,7 +127,7 @@ ContactHistory negated(const ContactHistory& h) {
   return {-h.shear, -h.rolling};
 }
 
-// Lays the spheres of `slots` out in key order (`slots` sorted): the particles `p` and clumps
+// Lays the spheres of `slots` (the kept ones first) out in key order: the particles `p` and clumps
 // `b` (their next_id kept), the domain's keys and ownership, and in `s` their plane-wall, pair
 // and mesh-candidate state; the pair list as `list` (rows and partners, sorted). A received
 // sphere's pairs came from its previous owner, whose copy of every pair of the sphere is right
@@ -139,7 +139,15 @@ ContactHistory negated(const ContactHistory& h) {
 // way (as in sort_particles).
 void lay_out(std::vector<Slot>& slots, const Kept& kept, const Received& in, bool mesh_rows,
              Domain& dom, Particles& p, Bodies& b, SolverState& s, NeighborList& list) {
-  std::sort(slots.begin(), slots.end(), [](const Slot& x, const Slot& y) { return x.key < y.key; });
+  // The kept spheres come first, in key order unless a Morton sort gave new keys; the received
+  // ones are few: sort them and merge.
+  const auto key_order = [](const Slot& x, const Slot& y) { return x.key < y.key; };
+  const auto received =
+      std::partition_point(slots.begin(), slots.end(), [](const Slot& t) { return t.kept; });
+  if (!std::is_sorted(slots.begin(), received, key_order))
+    std::sort(slots.begin(), received, key_order);
+  std::sort(received, slots.end(), key_order);
+  std::inplace_merge(slots.begin(), received, slots.end(), key_order);
   const std::size_t m = slots.size(), walls = in.walls, n_kept = kept.p.size();
   for (std::size_t k = 1; k < m; ++k)
     if (slots[k].key == slots[k - 1].key)
