@@ -591,12 +591,23 @@ void Solver::commit_owned_records(double dt) {
   // Every rank sums all shares, each triangle's in key order: the serial commit's order, so
   // the fields are bitwise the serial ones (and alike on every rank).
   const std::vector<char> all = domain_->comm().all_gather(mine);
-  std::vector<TriangleShare> shares;
-  shares.reserve(all.size() / sizeof(TriangleShare));
-  for (ByteReader r(all); !r.done();) shares.push_back(r.get<TriangleShare>());
-  std::sort(shares.begin(), shares.end(), [](const TriangleShare& a, const TriangleShare& b) {
-    return a.triangle != b.triangle ? a.triangle < b.triangle : a.key < b.key;
-  });
+  // Placed by triangle (a counting sort), then each triangle's few by key (each rank's shares
+  // are in its key order already).
+  std::vector<std::uint32_t> start(triangle_offset_.back() + 1, 0);
+  for (ByteReader r(all); !r.done();) ++start[r.get<TriangleShare>().triangle + 1];
+  for (std::size_t t = 1; t < start.size(); ++t) start[t] += start[t - 1];
+  std::vector<TriangleShare> shares(start.back());
+  {
+    std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
+    for (ByteReader r(all); !r.done();) {
+      const auto share = r.get<TriangleShare>();
+      shares[next[share.triangle]++] = share;
+    }
+  }
+  for (std::size_t t = 0; t + 1 < start.size(); ++t)
+    if (start[t + 1] - start[t] > 1)
+      std::sort(shares.begin() + start[t], shares.begin() + start[t + 1],
+                [](const TriangleShare& a, const TriangleShare& b) { return a.key < b.key; });
   std::size_t mesh = 0;
   for (std::size_t s = 0; s < shares.size(); ++s) {
     const std::uint32_t g = shares[s].triangle;
