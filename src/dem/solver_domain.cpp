@@ -393,28 +393,16 @@ void Solver::redistribute() {
     for (std::size_t d = 0; d < dom.send.size(); ++d)
       for (const std::uint32_t i : dom.send[d]) held_by[next[i]++] = static_cast<int>(d);
   }
-  // The entries of each sphere's partners before it (the transposed half list), listed only
-  // when some record goes out.
-  std::vector<std::uint32_t> in_start, in_entry, in_row;
-  const auto list_incoming = [&] {
-    if (!in_start.empty() || list_.row_start.empty()) return;
-    in_start.assign(n + 1, 0);
-    for (const std::uint32_t j : list_.partner) ++in_start[j + 1];
-    for (std::size_t i = 0; i < n; ++i) in_start[i + 1] += in_start[i];
-    in_entry.resize(list_.partner.size());
-    in_row.resize(list_.partner.size());
-    std::vector<std::uint32_t> next(in_start.begin(), in_start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::uint32_t e = list_.row_start[i]; e < list_.row_start[i + 1]; ++e) {
-        const std::uint32_t at = next[list_.partner[e]]++;
-        in_entry[at] = e;
-        in_row[at] = static_cast<std::uint32_t>(i);
-      }
-  };
   // Records go to the ranks that hold an owned unit now and did not before; the units this rank
   // held and holds still stay in its arrays.
   const int me = comm.rank();
-  std::vector<std::vector<char>> to(static_cast<std::size_t>(comm.size()));
+  struct Outgoing {
+    int rank;
+    Unit unit;
+    bool owner;
+  };
+  std::vector<Outgoing> outgoing;
+  std::vector<std::uint8_t> travels(n, 0);
   std::vector<Slot> slots;
   std::vector<int> targets;
   for (std::size_t first = 0; first < n;) {
@@ -433,22 +421,40 @@ void Solver::redistribute() {
       if (t == me) {
         for (std::uint32_t i = u.first; i < u.first + u.count; ++i)
           slots.push_back({key[i], i, 1, t == owner});
-        continue;
+      } else if (mine && !held_before(t)) {
+        outgoing.push_back({t, u, t == owner});
+        std::fill(travels.begin() + u.first, travels.begin() + u.first + u.count, 1);
       }
-      if (!mine || held_before(t)) continue;
-      list_incoming();
-      std::vector<char>& out = to[static_cast<std::size_t>(t)];
-      for (std::uint32_t i = u.first; i < u.first + u.count; ++i) {
-        const std::size_t at = out.size();
-        put_record(out, i, key);
-        out[at + offsetof(SphereHeader, owned)] = static_cast<char>(t == owner);
-        const std::uint32_t e0 = in_start.empty() ? 0 : in_start[i];
-        const std::uint32_t e1 = in_start.empty() ? 0 : in_start[i + 1];
-        put(out, e1 - e0);
-        for (std::uint32_t e = e0; e < e1; ++e)
-          put(out, PairEntry{key[in_row[e]], state_.pair_touching[in_entry[e]],
-                             state_.pair_springs.get(in_entry[e])});
-      }
+    }
+  }
+  // The entries of the travelling spheres' partners before them (their rows' pairs with them),
+  // by one pass over the rows: per travelling sphere j, in_row and in_entry from in_start[j].
+  std::vector<std::uint32_t> in_start(n + 1, 0), in_row, in_entry;
+  if (!outgoing.empty() && !list_.row_start.empty()) {
+    for (const std::uint32_t j : list_.partner)
+      if (travels[j]) ++in_start[j + 1];
+    for (std::size_t i = 0; i < n; ++i) in_start[i + 1] += in_start[i];
+    in_row.resize(in_start[n]);
+    in_entry.resize(in_start[n]);
+    std::vector<std::uint32_t> next(in_start.begin(), in_start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::uint32_t e = list_.row_start[i]; e < list_.row_start[i + 1]; ++e)
+        if (const std::uint32_t j = list_.partner[e]; travels[j]) {
+          in_row[next[j]] = static_cast<std::uint32_t>(i);
+          in_entry[next[j]++] = e;
+        }
+  }
+  std::vector<std::vector<char>> to(static_cast<std::size_t>(comm.size()));
+  for (const Outgoing& o : outgoing) {
+    std::vector<char>& out = to[static_cast<std::size_t>(o.rank)];
+    for (std::uint32_t i = o.unit.first; i < o.unit.first + o.unit.count; ++i) {
+      const std::size_t at = out.size();
+      put_record(out, i, key);
+      out[at + offsetof(SphereHeader, owned)] = static_cast<char>(o.owner);
+      put(out, in_start[i + 1] - in_start[i]);
+      for (std::uint32_t e = in_start[i]; e < in_start[i + 1]; ++e)
+        put(out, PairEntry{key[in_row[e]], state_.pair_touching[in_entry[e]],
+                           state_.pair_springs.get(in_entry[e])});
     }
   }
   const std::vector<std::vector<char>> from = comm.exchange(to);
