@@ -9,6 +9,7 @@
 // are counted and the mesh fields summed once, by the owner of the sphere.
 #include <algorithm>
 #include <cstddef>
+#include <functional>
 #include <span>
 #include <string>
 
@@ -308,16 +309,18 @@ void lay_out(std::vector<Slot>& slots, const Kept& kept, const Received& in, boo
   s.mesh_candidates = std::move(c);
 }
 
-// The ghost lists of the per-step exchange, from the positions `x` of the neighbour build
-// (the same on the owner's and the holder's side); a clump's with its first sub-sphere.
-void list_ghosts(Domain& dom, const std::vector<Vec3>& x, const Particles& p, const Bodies& b) {
+// The ghost lists of the per-step exchange, from each unit's owner and ghost holders
+// (`ranks_of`, Domain::unit_ranks of the positions of the neighbour build, the same on the
+// owner's and the holder's side); a clump's with its first sub-sphere.
+void list_ghosts(Domain& dom, const Particles& p, const Bodies& b,
+                 const std::function<int(const Unit&, std::vector<int>&)>& ranks_of) {
   for (auto* lists : {&dom.send, &dom.recv, &dom.send_bodies, &dom.recv_bodies})
     for (auto& l : *lists) l.clear();
   std::vector<int> holders;
-  for (std::uint32_t s = 0; s < x.size();) {
+  for (std::uint32_t s = 0; s < p.size();) {
     const Unit u = unit_of(p, b, s);
     const std::uint32_t body = p.body[s];
-    const int owner = dom.unit_ranks(std::span(x).subspan(u.first, u.count), holders);
+    const int owner = ranks_of(u, holders);
     const auto add = [&](std::vector<std::vector<std::uint32_t>>& spheres,
                          std::vector<std::vector<std::uint32_t>>& bodies, int rank) {
       for (std::uint32_t k = u.first; k < u.first + u.count; ++k)
@@ -405,6 +408,10 @@ void Solver::redistribute() {
   std::vector<std::uint8_t> travels(n, 0);
   std::vector<Slot> slots;
   std::vector<int> targets;
+  // A kept unit's owner, holder count and holders at known[ranks_at[its old first index]] on,
+  // for the ghost lists after the layout.
+  std::vector<std::uint32_t> ranks_at(n, 0);
+  std::vector<int> known;
   for (std::size_t first = 0; first < n;) {
     const Unit u = unit_of(p, bodies, first);
     first = u.first + u.count;
@@ -421,6 +428,10 @@ void Solver::redistribute() {
       if (t == me) {
         for (std::uint32_t i = u.first; i < u.first + u.count; ++i)
           slots.push_back({key[i], i, 1, t == owner});
+        ranks_at[u.first] = static_cast<std::uint32_t>(known.size());
+        known.push_back(owner);
+        known.push_back(static_cast<int>(targets.size() - 1));
+        known.insert(known.end(), targets.begin(), targets.end() - 1);
       } else if (mine && !held_before(t)) {
         outgoing.push_back({t, u, t == owner});
         std::fill(travels.begin() + u.first, travels.begin() + u.first + u.count, 1);
@@ -485,7 +496,15 @@ void Solver::redistribute() {
     mesh_records_.resize(state_.mesh_candidates.size());
     index_candidates_by_triangle();
   }
-  list_ghosts(dom, world_.particles.x, world_.particles, world_.bodies);
+  // The kept units' ranks were worked out above, from the same positions.
+  list_ghosts(dom, world_.particles, world_.bodies, [&](const Unit& u, std::vector<int>& holders) {
+    const Slot& t = slots[u.first];
+    if (!t.kept)
+      return dom.unit_ranks(std::span(world_.particles.x).subspan(u.first, u.count), holders);
+    const auto at = known.begin() + ranks_at[t.from];
+    holders.assign(at + 2, at + 2 + at[1]);
+    return at[0];
+  });
   dom.account_load(state_.steps);
 }
 
@@ -540,7 +559,9 @@ RankResume resume_rank(World& world, Domain& domain, const SolverState& shared,
   lay_out(slots, Kept{}, in, !world.meshes.empty(), domain, world.particles, world.bodies, s, list);
   out.neighbor_positions.reserve(slots.size());
   for (const Slot& t : slots) out.neighbor_positions.push_back(in.neighbor_x[t.from]);
-  list_ghosts(domain, out.neighbor_positions, world.particles, world.bodies);
+  list_ghosts(domain, world.particles, world.bodies, [&](const Unit& u, std::vector<int>& holders) {
+    return domain.unit_ranks(std::span(out.neighbor_positions).subspan(u.first, u.count), holders);
+  });
   return out;
 }
 
