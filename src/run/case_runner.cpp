@@ -13,7 +13,6 @@
 #include "dem/overlap_check.hpp"
 #include "dem/solver.hpp"
 #include "io/checkpoint.hpp"
-#include "io/json_units.hpp"
 #include "io/output_folder.hpp"
 #include "io/run_outputs.hpp"
 #include "run/chute_answer.hpp"
@@ -21,6 +20,8 @@
 #include "run/decomposed_checkpoint.hpp"
 #include "run/liner_life.hpp"
 #include "run/particle_sources.hpp"
+#include "run/phase_clock.hpp"
+#include "run/run_summary.hpp"
 #include "run/steady_wear_check.hpp"
 
 namespace chutewear {
@@ -127,35 +128,11 @@ void restore(const Checkpoint& ck, Case& c, const std::string& dir, double dt, R
   run.rows_written = ck.rows_written;
 }
 
-// Wall time of each phase of the time loop (summary.json "wall_time_shares").
-class PhaseClock {
- public:
-  double sources = 0, dem = 0, output = 0, fem = 0, restore = 0;
-  /// Adds the time since the last call to `phase`.
-  void charge(double& phase) {
-    const auto now = std::chrono::steady_clock::now();
-    phase += std::chrono::duration<double>(now - last_).count();
-    last_ = now;
-  }
-  nlohmann::json json(double fem_setup) const {
-    auto sec = [](double v) { return with_unit(v, "s"); };
-    return {{"dem_steps", sec(dem)},
-            {"particle_sources", sec(sources)},
-            {"outputs_and_checkpoints", sec(output)},
-            {"fem_setup", sec(fem_setup)},
-            {"fem_solves", sec(fem)},
-            {"coupling_restores", sec(restore)}};
-  }
-
- private:
-  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
-};
-
 // The run proper, once the case is checked and its output folder locked: `coupling` is the
 // chute's (built and checked before anything was written), without its files opened.
 nlohmann::json run_in_folder(Case& c, const RunOptions& options, Diagnostics& diag,
                              const TimeStepChoice& ts, std::optional<ChuteCoupling>& coupling,
-                             double fem_setup) {
+                             PhaseClock& phases) {
   const double dt = ts.dt;
   c.world.wear.options.window_steps = std::max<std::uint64_t>(
       1, static_cast<std::uint64_t>(std::llround(c.wear.averaging_window / dt)));
@@ -248,7 +225,7 @@ nlohmann::json run_in_folder(Case& c, const RunOptions& options, Diagnostics& di
                          std::chrono::duration<double>(now - start).count()});
   };
   double particle_steps = 0.0;  // Σ particles over the steps run (the count may change)
-  PhaseClock phases;
+  phases.restart();
   while (run.solver->step_count() < total_steps) {
     if (options.stop && options.stop->load()) {
       interrupted = true;
@@ -326,7 +303,6 @@ nlohmann::json run_in_folder(Case& c, const RunOptions& options, Diagnostics& di
   RunOutputs& out = *run.out;
   const auto end = Clock::now();
   const double wall = std::chrono::duration<double>(end - start).count();
-  const std::uint64_t s = solver.step_count();
   if (!interrupted) {
     // A last frame and row when end_time is not a multiple of their intervals.
     const double last_frame =
@@ -348,44 +324,11 @@ nlohmann::json run_in_folder(Case& c, const RunOptions& options, Diagnostics& di
     checkpoint(end);
   progress(end);
 
-  nlohmann::json summary = {
-      {"status", interrupted ? "interrupted" : "completed"},
-      {"stopped", interrupted            ? "interrupted"
-                  : stopped_steady       ? "steady wear rate"
-                  : stopped_worn_through ? "worn through"
-                                         : "end_time"},
-      {"case_file", c.file},
-      {"inputs", c.echo},
-      {"time_step", with_unit(dt, "s")},
-      {"rayleigh_time", with_unit(ts.report.rayleigh, "s")},
-      {"rayleigh_fraction", dt / ts.report.rayleigh},
-      {"hertz_contact_time",
-       {{"value", ts.report.contact_time},
-        {"unit", "s"},
-        {"impact_velocity_m_s", ts.report.impact_velocity},
-        {"pair", ts.report.shortest_pair}}},
-      {"steps_per_contact", ts.report.contact_time / dt},
-      {"steps", s},
-      {"resumed_from_step", first_step},
-      {"simulated_time", {{"value", solver.time()}, {"unit", "s"}}},
-      {"threads", options.threads},
-      {"wall_time", with_unit(wall, "s")},
-      {"wall_time_shares", phases.json(fem_setup)},
-      {"particle_steps_per_second", wall > 0.0 ? particle_steps / wall : 0.0},
-      {"neighbor_rebuilds", solver.neighbor_rebuilds()},
-      {"meshes", mesh_summary(solver, c.world)},
-      {"particles", c.world.particles.size()},
-      {"mass_balance", sources.summary(solver.time(), diag)},
-  };
-  if (c.chute) {
-    out.flush();
-    coupling->flush();
-    summary["chute"] =
-        chute_answer(c, solver, options.out_dir, coupling->state(), stopped_steady, diag);
-    summary["coupling"] = coupling->summary();
-    if (life) summary["chute"]["wear_evolution"] = life->summary(c, diag);
-  }
-  summary["warnings"] = diag.warnings();
+  if (c.chute) out.flush();
+  const RunTally tally(interrupted, stopped_steady, stopped_worn_through, first_step, wall,
+                       particle_steps, phases);
+  const nlohmann::json summary =
+      run_summary(c, options, ts, tally, solver, c.world, sources, coupling, life, diag);
   out.write_summary(summary);
   return summary;
 }
@@ -415,13 +358,12 @@ nlohmann::json run_case(Case& c, const RunOptions& options, Diagnostics& diag) {
   // Everything that can refuse the case runs before the output folder is touched.
   const TimeStepChoice ts = choose_time_step(c, diag);
   std::optional<ChuteCoupling> coupling;
-  const auto fem_setup_start = std::chrono::steady_clock::now();
+  PhaseClock phases;
   if (c.chute) coupling.emplace(c, ts.dt, options.out_dir);
-  const double fem_setup =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - fem_setup_start).count();
+  phases.charge(phases.fem_setup);
   const OutputFolderLock lock(options.out_dir);
   try {
-    return run_in_folder(c, options, diag, ts, coupling, fem_setup);
+    return run_in_folder(c, options, diag, ts, coupling, phases);
   } catch (const InputError&) {
     throw;  // a checkpoint that does not fit the case: the folder stays as it was
   } catch (const std::exception& e) {

@@ -17,7 +17,6 @@
 #include "dem/insertion_region.hpp"
 #include "dem/size_distribution.hpp"
 #include "dem/solver.hpp"
-#include "io/json_units.hpp"
 #include "io/output_folder.hpp"
 #include "io/run_outputs.hpp"
 #include "run/chute_answer.hpp"
@@ -25,6 +24,8 @@
 #include "run/decomposed_checkpoint.hpp"
 #include "run/liner_life.hpp"
 #include "run/particle_sources.hpp"
+#include "run/phase_clock.hpp"
+#include "run/run_summary.hpp"
 #include "run/steady_wear_check.hpp"
 
 namespace chutewear {
@@ -138,7 +139,9 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
   // The chute FEM on every rank (docs/mpi.md, "The coupled chute"): built and checked before
   // anything is written, as in a serial run; every rank refuses a bad chute alike.
   std::optional<ChuteCoupling> coupling;
+  PhaseClock phases;  // rank 0's is the summary's (docs/mpi.md)
   if (c.chute) coupling.emplace(c, dt, options.out_dir);
+  phases.charge(phases.fem_setup);
   const bool coupled = c.chute && c.chute->mode != CouplingMode::none;
   c.world.wear.options.window_steps = std::max<std::uint64_t>(
       1, static_cast<std::uint64_t>(std::llround(c.wear.averaging_window / dt)));
@@ -350,6 +353,7 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
   };
   std::array<std::uint64_t, 2> flags = local_flags();
   comm.sum(flags);
+  phases.restart();
   while (solver.step_count() < total_steps) {
     if (flags[0] > 0) {
       interrupted = true;
@@ -357,9 +361,11 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
     }
     flags = local_flags();
     if (!sources.empty()) sources.apply(solver, c.world, diag, {}, &domain);
+    phases.charge(phases.sources);
     particle_steps += static_cast<double>(domain.global_particles());
     solver.step(flags);
     domain.exchange_ghosts(c.world.particles, c.world.bodies);
+    phases.charge(phases.dem);
     if (solver.step_count() % c.outputs.trace_every_steps == 0) trace();
     bool row_written = false;
     if (due(solver.time(), c.outputs.timeseries_interval, rows_written)) {
@@ -373,14 +379,18 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
       if (root) out->write_frame(solver, w);
       ++frames_written;
     }
+    phases.charge(phases.output);
     const auto now = Clock::now();
     if (coupled && coupling->pass_ends(solver, total_steps)) {
       // Every rank solves the FEM under the same reduced loads: they accept or rerun alike.
-      if (!coupling->end_pass(solver, diag, solver.step_count() == total_steps)) {
+      const bool accepted = coupling->end_pass(solver, diag, solver.step_count() == total_steps);
+      phases.charge(phases.fem);
+      if (!accepted) {
         restore();
         coupling->next_iteration();
         snapshot->manifest.shared.coupling = coupling->state();
         coupling->start_pass(solver, c.world);
+        phases.charge(phases.restore);
         continue;
       }
       const bool worn_through = life && life->after_interval(solver, c.world, diag);
@@ -416,7 +426,10 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
                            std::chrono::duration<double>(now - start).count()});
       last_report = now;
     }
+    phases.charge(phases.output);
   }
+  // The loop's wall time, as the serial run's: the last outputs and checkpoint come after.
+  const double wall = std::chrono::duration<double>(Clock::now() - start).count();
   if (!interrupted) {
     // A last frame and row when end_time is not a multiple of their intervals.
     const double last_frame = static_cast<double>(frames_written - 1) * c.outputs.frame_interval;
@@ -438,46 +451,20 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
   const World& w = gather();
   const std::vector<std::uint64_t> owned_sphere_steps =
       domain.owned_sphere_steps(solver.step_count());
-  const double wall = std::chrono::duration<double>(Clock::now() - start).count();
   if (!root) return {};
   out->flush();
   if (options.on_progress)
     options.on_progress({solver.step_count(), total_steps, solver.time(), c.end_time, wall});
-  nlohmann::json summary = {
-      {"status", interrupted ? "interrupted" : "completed"},
-      {"stopped", interrupted            ? "interrupted"
-                  : stopped_steady       ? "steady wear rate"
-                  : stopped_worn_through ? "worn through"
-                                         : "end_time"},
-      {"case_file", c.file},
-      {"inputs", c.echo},
-      {"time_step", with_unit(dt, "s")},
-      {"rayleigh_time", with_unit(ts.report.rayleigh, "s")},
-      {"rayleigh_fraction", dt / ts.report.rayleigh},
-      {"steps", solver.step_count()},
-      {"resumed_from_step", first_step},
-      {"simulated_time", with_unit(solver.time(), "s")},
-      {"threads", options.threads},
-      {"mpi_ranks", comm.size()},
-      {"mpi_grid", {domain.grid().n[0], domain.grid().n[1], domain.grid().n[2]}},
-      {"mpi_load", load_summary(owned_sphere_steps)},
-      {"checkpoint",
-       {{"manifest", "checkpoint_mpi.bin"}, {"sequence", sequence}, {"rank_files", comm.size()}}},
-      {"wall_time", with_unit(wall, "s")},
-      {"particle_steps_per_second", wall > 0.0 ? particle_steps / wall : 0.0},
-      {"neighbor_rebuilds", solver.neighbor_rebuilds()},
-      {"meshes", mesh_summary(solver, w)},
-      {"particles", w.particles.size()},
-      {"mass_balance", sources.summary(solver.time(), diag)},
-  };
-  if (c.chute) {
-    coupling->flush();
-    summary["chute"] =
-        chute_answer(c, solver, options.out_dir, coupling->state(), stopped_steady, diag);
-    summary["coupling"] = coupling->summary();
-    if (life) summary["chute"]["wear_evolution"] = life->summary(c, diag);
-  }
-  summary["warnings"] = diag.warnings();
+  const RunTally tally(interrupted, stopped_steady, stopped_worn_through, first_step, wall,
+                       particle_steps, phases);
+  nlohmann::json summary =
+      run_summary(c, options, ts, tally, solver, w, sources, coupling, life, diag);
+  // What only a decomposed run has (docs/mpi.md, "The summary").
+  summary["mpi_ranks"] = comm.size();
+  summary["mpi_grid"] = {domain.grid().n[0], domain.grid().n[1], domain.grid().n[2]};
+  summary["mpi_load"] = load_summary(owned_sphere_steps);
+  summary["checkpoint"] = {
+      {"manifest", "checkpoint_mpi.bin"}, {"sequence", sequence}, {"rank_files", comm.size()}};
   out->write_summary(summary);
   return summary;
 }

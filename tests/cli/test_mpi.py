@@ -53,10 +53,27 @@ def run_serial_and_decomposed(cls, case):
         cls.ranks[n] = (out, mpirun(n, "run", case, "--out", out, "--threads", "1", "--quiet"))
 
 
+# The summary's keys that only a decomposed run writes (docs/mpi.md, "The summary").
+DECOMPOSED_ONLY = ("mpi_ranks", "mpi_grid", "mpi_load", "checkpoint")
+
+
+def key_paths(value, at=""):
+    """Every key path of a JSON value ("a.b"; a list's elements at "a[]")."""
+    paths = set()
+    if isinstance(value, dict):
+        for key, v in value.items():
+            path = f"{at}.{key}" if at else key
+            paths |= {path} | key_paths(v, path)
+    elif isinstance(value, list):
+        for v in value:
+            paths |= key_paths(v, at + "[]")
+    return paths
+
+
 def check_bitwise(test, serial_out, out, n, series, frames, keys=(), files=()):
-    """The run in `out` over n ranks is the serial run in `serial_out`: the summary's figures
-    (and `keys`), timeseries.csv (and `files`) and each of `series` (`frames` frames) byte for
-    byte."""
+    """The run in `out` over n ranks is the serial run in `serial_out`: the summary's key paths
+    (but DECOMPOSED_ONLY's) and figures (and `keys`), timeseries.csv (and `files`) and each of
+    `series` (`frames` frames) byte for byte."""
     summary = json.loads(read(os.path.join(out, "summary.json")))
     serial = json.loads(read(os.path.join(serial_out, "summary.json")))
     # It was decomposed: n boxes, one per rank (a serial run, n = 1, says nothing of ranks).
@@ -64,8 +81,15 @@ def check_bitwise(test, serial_out, out, n, series, frames, keys=(), files=()):
         test.assertEqual(summary["mpi_ranks"], n)
         grid = summary["mpi_grid"]
         test.assertEqual(grid[0] * grid[1] * grid[2], n)
+    # The serial summary's layout: the same keys, wall times too, and only a decomposed run's
+    # own besides.
+    test.assertEqual(key_paths({k: v for k, v in summary.items() if k not in DECOMPOSED_ONLY}),
+                     key_paths(serial))
+    test.assertEqual([k for k in DECOMPOSED_ONLY if k in summary],
+                     list(DECOMPOSED_ONLY) if n > 1 else [])
     for key in ("status", "steps", "simulated_time", "neighbor_rebuilds", "particles",
-                "meshes", "time_step", "mass_balance", "warnings", *keys):
+                "meshes", "time_step", "rayleigh_time", "rayleigh_fraction",
+                "hertz_contact_time", "steps_per_contact", "mass_balance", "warnings", *keys):
         test.assertEqual(summary[key], serial[key], key)
     for name in ("timeseries.csv", *files):
         test.assertEqual(read(os.path.join(out, name)), read(os.path.join(serial_out, name)), name)
