@@ -23,9 +23,20 @@ void rotate_about_body_axis(int k, double tau, const Vec3& inv_inertia, Quaterni
   const double li = l[i], lj = l[j];
   l[i] = c * li + s * lj;
   l[j] = -s * li + c * lj;
-  Quaternion r{ch, 0.0, 0.0, 0.0};
-  (k == 0 ? r.x : (k == 1 ? r.y : r.z)) = sh;
-  q = q * r;
+  // q ⊗ (ch, sh e_k) = (w ch − sh q_k, ch v + sh (w e_k + v × e_k)), v = vec(q): the Hamilton
+  // product without its eight terms that multiply a zero.
+  const Quaternion a = q;
+  switch (k) {
+    case 0:
+      q = {a.w * ch - a.x * sh, a.w * sh + a.x * ch, a.y * ch + a.z * sh, a.z * ch - a.y * sh};
+      break;
+    case 1:
+      q = {a.w * ch - a.y * sh, a.x * ch - a.z * sh, a.w * sh + a.y * ch, a.x * sh + a.z * ch};
+      break;
+    default:
+      q = {a.w * ch - a.z * sh, a.x * ch + a.y * sh, a.y * ch - a.x * sh, a.w * sh + a.z * ch};
+      break;
+  }
 }
 
 }  // namespace

@@ -471,8 +471,10 @@ void Solver::step_with(const Rolling& rolling, std::span<std::uint64_t> also_sum
       drift_clump(b, static_cast<std::size_t>(k), dt);
       place_sub_spheres(b, static_cast<std::size_t>(k), world_.clump_templates[b.template_index[k]],
                         p);
+      // The sub-spheres turn at the clump's ω (place_sub_spheres): one spin axis for all.
+      const Vec3 clump_spin_axis = Rolling::needs_spin_axis ? spin_axis_of(b.omega[k]) : Vec3{};
       for (std::uint32_t s = b.first[k]; s < b.first[k] + b.count[k]; ++s) {
-        if constexpr (Rolling::needs_spin_axis) spin_axis_[s] = spin_axis_of(p.omega[s]);
+        if constexpr (Rolling::needs_spin_axis) spin_axis_[s] = clump_spin_axis;
         list_moved2 = std::max(list_moved2, norm2(p.x[s] - list_.x_at_build[s]));
         if (meshes) mesh_moved2 = std::max(mesh_moved2, norm2(p.x[s] - state_.mesh_x_at_build[s]));
       }
