@@ -85,7 +85,12 @@ struct FactoryState {
   std::uint64_t shortfall_events = 0;  ///< events that ended with particles still due
   double first_shortfall_time = 0.0;   ///< s, meaningful when shortfall_events > 0
   bool finished = false;               ///< past end_time, or count placed: inserts nothing more
+  /// The bytes the compiler would pad with, zero: checkpoints write this struct as it lies in
+  /// memory, and two identical runs must write identical files.
+  std::uint8_t unused[7] = {};
 };
+static_assert(sizeof(FactoryState) == 8 * 8 + sizeof(ParticleDraw) + 1 + 7,
+              "FactoryState has no padding bytes");
 
 /// Tells whether a sphere (centre [m], radius [m]) would overlap a wall. Empty: no walls.
 using WallOverlapTest = std::function<bool(const Vec3& centre, double radius)>;

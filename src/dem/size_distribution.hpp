@@ -54,7 +54,11 @@ struct ParticleDraw {
   double radius = 0.0;               ///< m
   double mass = 0.0;                 ///< kg
   std::uint32_t template_index = 0;  ///< for UniformSize always 0
+  /// The bytes the compiler would pad with, zero: checkpoints write this struct as it lies in
+  /// memory (FactoryState), and two identical runs must write identical files.
+  std::uint32_t unused = 0;
 };
+static_assert(sizeof(ParticleDraw) == 8 + 8 + 4 + 4, "ParticleDraw has no padding bytes");
 
 /// Draws particles from a distribution. Validated and precomputed once at construction.
 class SizeSampler {

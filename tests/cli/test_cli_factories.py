@@ -65,6 +65,19 @@ class MassBalance(unittest.TestCase):
         self.assertLess(max(times), 0.6)
 
 
+    def test_a_second_identical_run_writes_the_same_checkpoint_bytes(self):
+        """Checkpoints write the factories' state as it lies in memory; its padding bytes are
+        explicit zeros, so two identical runs write identical files (they differed in 13
+        bytes: the padding and the hash)."""
+        with tempfile.TemporaryDirectory() as d:
+            again = os.path.join(d, "again")
+            r = run("run", POUR, "--out", again, "--quiet", "--no-report")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(os.path.join(self.out, "checkpoint.bin"), "rb") as first, \
+                    open(os.path.join(again, "checkpoint.bin"), "rb") as second:
+                self.assertEqual(first.read(), second.read())
+
+
 class Resume(unittest.TestCase):
     def test_resumed_run_equals_uninterrupted_run(self):
         check_resume(self, POUR, "particles_00006.vtp",
