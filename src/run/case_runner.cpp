@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include "run/case_runner.hpp"
 
+#include <malloc.h>
 #include <omp.h>
 
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <sstream>
 
@@ -355,6 +357,13 @@ void record_failure(const Case& c, const std::string& dir, const std::string& er
 
 nlohmann::json run_case(Case& c, const RunOptions& options, Diagnostics& diag) {
   omp_set_num_threads(options.threads);
+  // Each rebuild allocates the new lists and their contact state and frees the old ones.
+  // glibc serves blocks above 128 kB by mmap and unmaps them when freed, so every rebuild
+  // faulted the new ones in page by page, mostly on the first thread (page faults were 8.7 % of
+  // the default chute's samples on 2 threads): freed blocks stay in the heap instead, as in a
+  // decomposed run (docs/performance.md, "The second core on flowing cases").
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
   // Everything that can refuse the case runs before the output folder is touched.
   const TimeStepChoice ts = choose_time_step(c, diag);
   std::optional<ChuteCoupling> coupling;
