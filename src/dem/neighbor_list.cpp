@@ -260,13 +260,16 @@ void scan_block(const Grid& g, double skin, std::size_t begin, std::size_t end,
           ++n_runs;
         }
       }
-      cand.reserve(candidates);
       // A sparse neighbourhood is scanned in place: gathering it would cost more than its
       // tests.
       gathered = candidates >= kGatherFrom;
       if (gathered) {
+        cand.reserve(candidates);
         cand.size = 0;
         for (std::size_t r = 0; r < n_runs; ++r) cand.gather(g, runs[r].first, runs[r].second);
+        // The outcomes are read eight at a time (below): the bytes past the last are zero.
+        std::fill(cand.keep.begin() + static_cast<std::ptrdiff_t>(cand.size),
+                  cand.keep.begin() + static_cast<std::ptrdiff_t>(cand.size) + 8, std::uint8_t{0});
       }
     }
     const double reach = g.radius[s] + skin;
@@ -305,8 +308,8 @@ void scan_block(const Grid& g, double skin, std::size_t begin, std::size_t end,
                                           (free_body | (body[k] != own)));
     }
     // Few candidates are kept (1 in 5 to 1 in 20): eight outcomes at a time are read as one
-    // word, and only its set bytes are visited (the bytes past `last` are zero).
-    std::fill(keep + last, keep + last + 8, std::uint8_t{0});
+    // word, and only its set bytes are visited (the bytes past `last` are zero, set by the
+    // gather).
     for (std::size_t k = first; k < last; k += 8) {
       std::uint64_t word;
       std::memcpy(&word, keep + k, sizeof word);

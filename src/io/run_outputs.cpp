@@ -60,13 +60,8 @@ std::string series_file(const std::string& prefix, const std::string& particle_f
 }
 const char* kTraceHeader = "time,step,id,x,y,z,vx,vy,vz,wx,wy,wz,fx,fy,fz,tx,ty,tz\n";
 
-void open_or_throw(std::ofstream& f, const std::string& path, std::ios::openmode mode) {
-  f.open(path, mode);
-  if (!f) throw RunError(path + ": cannot open for writing");
-}
-
-}  // namespace
-
+// Keeps the header and the rows of a CSV file whose second column (the step) is at most
+// `last_step`. Throws InputError when the file is missing.
 void truncate_csv_after(const std::string& path, std::uint64_t last_step) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": missing; cannot resume this run");
@@ -84,6 +79,21 @@ void truncate_csv_after(const std::string& path, std::uint64_t last_step) {
   write_file_atomically(path, kept);
 }
 
+}  // namespace
+
+void open_run_csv(std::ofstream& file, const std::string& path, const std::string& header,
+                  std::optional<std::uint64_t> resume_after) {
+  if (resume_after) {
+    truncate_csv_after(path, *resume_after);
+    file.open(path, std::ios::app);
+  } else {
+    file.open(path, std::ios::trunc);
+    file << header;
+  }
+  if (!file) throw RunError(path + ": cannot open for writing");
+  file.flush();
+}
+
 std::string checkpoint_path(const std::string& dir) {
   return dir + "/checkpoint.bin";
 }
@@ -97,18 +107,18 @@ std::string rank_checkpoint_path(const std::string& dir, std::uint64_t sequence,
          ".bin";
 }
 
-void RunOutputs::write_timeseries_header() {
-  timeseries_ << kTimeseriesHeader;
+std::string RunOutputs::timeseries_header() const {
+  std::string header = kTimeseriesHeader;
   for (std::size_t m = 0; m < case_.world.meshes.size(); ++m) {
     const std::string prefix = "," + case_.world.meshes[m].name() + ".";
     for (const MeshColumn* col : columns_of(case_.world.wear.kinds(m), true)) {
       if (triangle_array(col->array).type == TriangleArray::Type::vector3)
-        for (const char* axis : {"_x", "_y", "_z"}) timeseries_ << prefix << col->name << axis;
+        for (const char* axis : {"_x", "_y", "_z"}) header.append(prefix).append(col->name) += axis;
       else
-        timeseries_ << prefix << col->name;
+        header.append(prefix).append(col->name);
     }
   }
-  timeseries_ << '\n';
+  return header + '\n';
 }
 
 RunOutputs::RunOutputs(const std::string& dir, const Case& c)
@@ -133,13 +143,12 @@ RunOutputs::RunOutputs(const std::string& dir, const Case& c)
     bodies_pvd_.emplace(dir + "/bodies.pvd");
     write_file_atomically(dir + "/clumps.json", clump_templates_json(c.world).dump(2) + "\n");
   }
-  open_or_throw(timeseries_, dir + "/timeseries.csv", std::ios::trunc);
-  write_timeseries_header();
+  open_run_csv(timeseries_, dir + "/timeseries.csv", timeseries_header(), std::nullopt);
   timeseries_ << std::setprecision(10);
   trace_ = !c.outputs.trace_ids.empty();
   if (trace_) {
-    open_or_throw(trace_file_, dir + "/trace.csv", std::ios::trunc);
-    trace_file_ << kTraceHeader << std::setprecision(12);
+    open_run_csv(trace_file_, dir + "/trace.csv", kTraceHeader, std::nullopt);
+    trace_file_ << std::setprecision(12);
   }
 }
 
@@ -159,13 +168,11 @@ RunOutputs::RunOutputs(const std::string& dir, const Case& c, const Checkpoint& 
     for (const auto& [t, f] : resume.pvd_frames) frames.emplace_back(t, series_file("bodies", f));
     bodies_pvd_.emplace(dir + "/bodies.pvd", std::move(frames));
   }
-  truncate_csv_after(dir + "/timeseries.csv", resume.solver.steps);
-  open_or_throw(timeseries_, dir + "/timeseries.csv", std::ios::app);
+  open_run_csv(timeseries_, dir + "/timeseries.csv", timeseries_header(), resume.solver.steps);
   timeseries_ << std::setprecision(10);
   trace_ = !c.outputs.trace_ids.empty();
   if (trace_) {
-    truncate_csv_after(dir + "/trace.csv", resume.solver.steps);
-    open_or_throw(trace_file_, dir + "/trace.csv", std::ios::app);
+    open_run_csv(trace_file_, dir + "/trace.csv", kTraceHeader, resume.solver.steps);
     trace_file_ << std::setprecision(12);
   }
 }

@@ -76,7 +76,7 @@ class RunOutputs {
   std::ofstream timeseries_;
   std::ofstream trace_file_;
   bool trace_ = false;  // whether the case traces particles
-  void write_timeseries_header();
+  std::string timeseries_header() const;
   // After a checkpoint: a decomposed run's set that this run resumed from is older, and a later
   // resume must not take it.
   void drop_manifest();
@@ -89,10 +89,12 @@ nlohmann::json clump_templates_json(const World& world);
 /// The per-mesh figures of summary.json: totals of the per-triangle fields, with units.
 nlohmann::json mesh_summary(const Solver& solver, const World& world);
 
-/// Keeps the header and the rows of a CSV file whose second column (the step) is at most
-/// `last_step` (resume and coupling retries drop what was written after their state).
-/// Throws InputError when the file is missing.
-void truncate_csv_after(const std::string& path, std::uint64_t last_step);
+/// Opens one of a run's CSV files for appending rows. A new run (`resume_after` empty) starts it
+/// with `header`; a resumed one keeps the header and the rows whose second column (the step) is
+/// at most `*resume_after`, dropping what was written after the checkpoint, and appends after
+/// them (InputError when the file is missing). RunError when it cannot be written.
+void open_run_csv(std::ofstream& file, const std::string& path, const std::string& header,
+                  std::optional<std::uint64_t> resume_after);
 
 /// Path of the checkpoint in an output folder.
 std::string checkpoint_path(const std::string& dir);

@@ -60,16 +60,8 @@ void ChuteCoupling::open_outputs(const CouplingState& state, bool resume) {
   continue_from(state);
   writes_ = true;
   fem_pvd_ = PvdSeries(out_dir_ + "/fem.pvd", state.fem_frames);
-  const std::string path = out_dir_ + "/coupling.csv";
-  if (resume) {
-    truncate_csv_after(path, state.interval_start_step);
-    csv_.open(path, std::ios::app);
-  } else {
-    csv_.open(path, std::ios::trunc);
-    csv_ << kCouplingHeader;
-  }
-  if (!csv_) throw RunError(path + ": cannot open for writing");
-  csv_.flush();
+  open_run_csv(csv_, out_dir_ + "/coupling.csv", kCouplingHeader,
+               resume ? std::optional(state.interval_start_step) : std::nullopt);
 }
 
 bool ChuteCoupling::pass_ends(const Solver& solver, std::uint64_t total_steps) const {

@@ -63,16 +63,8 @@ LinerLife::LinerLife(const Case& c, const std::string& out_dir, ChuteCoupling& c
       writes_(writes) {
   if (!resume) state_.depth.assign(rest_.num_triangles(), 0.0);
   if (writes_) {
-    const std::string path = out_dir + "/liner_life.csv";
-    if (resume) {
-      truncate_csv_after(path, coupling.state().interval_start_step);
-      csv_.open(path, std::ios::app);
-    } else {
-      csv_.open(path, std::ios::trunc);
-      csv_ << kHeader;
-    }
-    if (!csv_) throw RunError(path + ": cannot open for writing");
-    csv_.flush();
+    open_run_csv(csv_, out_dir + "/liner_life.csv", kHeader,
+                 resume ? std::optional(coupling.state().interval_start_step) : std::nullopt);
   }
   if (resume && state_.epochs > 0) {
     const std::vector<double> d = vertex_wear_depths(rest_, state_.depth);
