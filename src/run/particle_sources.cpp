@@ -7,7 +7,7 @@
 #include <variant>
 
 #include "dem/bodies.hpp"
-#include "geometry/closest_point.hpp"
+#include "dem/region_walls.hpp"
 #include "io/json_units.hpp"
 
 namespace chutewear {
@@ -18,21 +18,6 @@ ParticleSources::ParticleSources(const Case& c)
       warned_(c.factories.size(), 0),
       outflow_interval_(c.outflow_interval) {
   for (const FactorySpec& s : c.factories) factories_.emplace_back(s);
-}
-
-bool ParticleSources::overlaps_walls(const World& world, double time, const Vec3& c,
-                                     double r) const {
-  for (const PlaneWall& w : world.walls)
-    if (dot(c - w.point, w.normal) < r) return true;
-  for (const MeshWall& m : world.meshes) {
-    const Vec3 cb = m.pose(time).to_body(c);
-    const TriangleMesh& mesh = m.mesh();
-    for (std::size_t t = 0; t < mesh.num_triangles(); ++t) {
-      const auto k = mesh.corners(TriangleId(t));
-      if (norm2(closest_point_on_triangle(cb, k[0], k[1], k[2]).point - cb) < r * r) return true;
-    }
-  }
-  return false;
 }
 
 namespace {
@@ -79,9 +64,11 @@ bool ParticleSources::apply(Solver& solver, World& world, Diagnostics& diag,
       existing_x = near_x;
       existing_r = near_r;
     }
+    const RegionWalls walls(world, t, region_bounds(factory.spec().region),
+                            factory.sizes().max_radius() + factory.spec().clearance);
     const InsertionBatch batch = factory.insert(
-        t, existing_x, existing_r,
-        [&](const Vec3& c, double r) { return overlaps_walls(world, t, c, r); }, stop_requested);
+        t, existing_x, existing_r, [&](const Vec3& c, double r) { return walls.overlaps(c, r); },
+        stop_requested);
     if (batch.cancelled) {
       if (added) solver.on_particles_added();  // the earlier factories' particles
       return false;

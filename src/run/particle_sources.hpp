@@ -45,7 +45,6 @@ class ParticleSources {
   nlohmann::json summary(double time, Diagnostics& diag) const;
 
  private:
-  bool overlaps_walls(const World& world, double time, const Vec3& c, double r) const;
   void remove_outflows(Solver& solver, World& world, Domain* domain);
   /// Every region's collect() over the spheres (x, mass): the indices they take, ascending,
   /// each once; the regions' totals updated.
