@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "dem/parallel.hpp"
+#include "dem/parallel_sort.hpp"
 #include "dem/permute_in_place.hpp"
 
 namespace chutewear {
@@ -79,7 +80,7 @@ SphereOrder morton_order(const Particles& p, const Bodies& b, double cell) {
   const MortonCells cells = morton_cells(lo, hi, cell);
   std::vector<std::pair<std::uint64_t, std::uint32_t>> key(at.size());
   for (std::uint32_t u = 0; u < at.size(); ++u) key[u] = {cells.code(at[u]), u};
-  std::sort(key.begin(), key.end());
+  parallel_sort(key, threads_for(key.size()));  // (code, unit): no ties
 
   SphereOrder o;
   o.old_of_new.reserve(p.size());
