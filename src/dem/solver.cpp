@@ -37,8 +37,7 @@ Solver::Solver(World& world, SolverSettings settings, Domain* domain)
   state_.wall_touching.assign(state_.wall_springs.size(), 0);
   for (std::size_t m = 0; m < world_.meshes.size(); ++m)
     state_.mesh_fields.emplace_back(world_.meshes[m].mesh().num_triangles(), world_.wear.kinds(m));
-  rebuild_neighbors();
-  rebuild_mesh_candidates(state_.time);
+  rebuild_lists(true, true, state_.time);
   compute_forces(state_.time);
 }
 
@@ -87,41 +86,80 @@ Solver::Solver(World& world, SolverSettings settings, SolverState state,
   index_candidates_by_triangle();
 }
 
-void Solver::rebuild_neighbors() {
-  if (domain_)
-    redistribute();
-  else if (sort_due())
-    sort_particles();
+// The neighbour list (from the spheres' positions, after the spatial sort or the
+// redistribution when due) and the mesh candidates, each with the history of what both the old
+// and the new list hold carried over: the merges, the plane walls near each sphere and the
+// candidates' search share one parallel region (each region's start and end a futex wake-up
+// per thread under passive waiting).
+void Solver::rebuild_lists(bool neighbors, bool meshes, double time) {
+  meshes = meshes && !world_.meshes.empty();
+  if (!neighbors && !meshes) return;
   const Particles& p = world_.particles;
-  if (settings_.max_skin > settings_.skin) {
-    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
-    double v2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : v2) if (n > kMinParallel)
-    for (std::ptrdiff_t i = 0; i < n; ++i) v2 = std::max(v2, norm2(p.v[i]));
-    if (domain_) v2 = domain_->comm().max(v2);
-    state_.skin = adaptive_skin(settings_, std::sqrt(v2));
-  }
-  // The merge below reads only the old rows and their state: the transpose, the build
-  // positions and the shares (rewritten for every touching pair before they are read) go
-  // first, so that they do not coexist with the new list (lower peak memory).
-  std::vector<PartnerShare>().swap(state_.pair_share);
-  std::vector<std::uint32_t>().swap(list_.in_start);
-  std::vector<std::uint32_t>().swap(list_.share_slot);
-  std::vector<Vec3>().swap(list_.x_at_build);
   NeighborList fresh;
-  build_neighbor_list(p.x, p.radius, state_.skin, fresh, p.body);
-  // Carry the history of pairs present in both lists over (rows are sorted by partner, so a
-  // merge per row finds them); new pairs start with an empty history.
   ContactSprings springs;
-  springs.assign(fresh.pair_count(), state_.pair_springs.keeps_rolling);
-  std::vector<std::uint8_t> touching(fresh.pair_count(), 0);
-  // One parallel region for the merge and the plane walls near each sphere (independent).
-  const bool merge = !list_.row_start.empty();
+  std::vector<std::uint8_t> touching;
+  if (neighbors) {
+    if (domain_)
+      redistribute();
+    else if (sort_due())
+      sort_particles();
+    if (settings_.max_skin > settings_.skin) {
+      const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
+      double v2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : v2) if (n > kMinParallel)
+      for (std::ptrdiff_t i = 0; i < n; ++i) v2 = std::max(v2, norm2(p.v[i]));
+      if (domain_) v2 = domain_->comm().max(v2);
+      state_.skin = adaptive_skin(settings_, std::sqrt(v2));
+    }
+    // The merge below reads only the old rows and their state: the transpose, the build
+    // positions and the shares (rewritten for every touching pair before they are read) go
+    // first, so that they do not coexist with the new list (lower peak memory).
+    std::vector<PartnerShare>().swap(state_.pair_share);
+    std::vector<std::uint32_t>().swap(list_.in_start);
+    std::vector<std::uint32_t>().swap(list_.share_slot);
+    std::vector<Vec3>().swap(list_.x_at_build);
+    build_neighbor_list(p.x, p.radius, state_.skin, fresh, p.body);
+    // Pairs present in both lists keep their history (rows are sorted by partner, so a merge
+    // per row finds them); new pairs start with an empty one.
+    springs.assign(fresh.pair_count(), state_.pair_springs.keeps_rolling);
+    touching.assign(fresh.pair_count(), 0);
+    near_walls_.resize(p.size());
+  }
+  const bool merge_pairs = neighbors && !list_.row_start.empty();
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
-  near_walls_.resize(p.size());
+
+  // The candidates' state is carried over in the build itself: each row as soon as it is
+  // placed (a merge per row, sorted by triangle), with the position it was built from.
+  MeshCandidates cand;
+  ContactSprings mesh_springs;
+  std::vector<std::uint8_t> mesh_touching;
+  const MeshCandidates& old = state_.mesh_candidates;
+  const bool merge_candidates = !old.row_start.empty();
+  if (meshes) {
+    state_.mesh_skin = state_.skin;
+    mesh_finder_.prepare(world_.meshes, time, p.radius, state_.mesh_skin);
+    state_.mesh_x_at_build.resize(p.size());
+  }
+  const auto allocate = [&](std::size_t size) {
+    mesh_springs.assign(size, state_.mesh_springs.keeps_rolling);
+    mesh_touching.assign(size, 0);
+  };
+  const auto merge_row = [&](std::size_t i, std::uint32_t begin, std::uint32_t end) {
+    state_.mesh_x_at_build[i] = p.x[i];
+    if (!merge_candidates) return;
+    std::uint32_t a = old.row_start[i];
+    const std::uint32_t a_end = old.row_start[i + 1];
+    for (std::uint32_t b = begin; b < end; ++b) {
+      while (a < a_end && old.ref[a] < cand.ref[b]) ++a;
+      if (a < a_end && old.ref[a] == cand.ref[b]) {
+        mesh_springs.set(b, state_.mesh_springs.get(a));
+        mesh_touching[b] = state_.mesh_touching[a];
+      }
+    }
+  };
 #pragma omp parallel num_threads(threads_for(p.size()))
   {
-    if (merge) {
+    if (merge_pairs) {
 #pragma omp for schedule(static) nowait
       for (std::ptrdiff_t i = 0; i < n; ++i) {
         std::uint32_t a = list_.row_start[i];
@@ -135,13 +173,26 @@ void Solver::rebuild_neighbors() {
         }
       }
     }
-    find_near_walls(fresh.skin);
+    if (neighbors) find_near_walls(fresh.skin);
+    if (meshes)
+      mesh_finder_.build_in_region(world_.meshes, p.x, p.radius, state_.mesh_skin, cand, allocate,
+                                   merge_row);
   }
-  list_ = std::move(fresh);
-  state_.pair_springs = std::move(springs);
-  state_.pair_touching = std::move(touching);
-  state_.pair_share.resize(list_.pair_count());  // +0 until pass 1 writes the touching ones
-  ++state_.rebuilds;
+  if (neighbors) {
+    list_ = std::move(fresh);
+    state_.pair_springs = std::move(springs);
+    state_.pair_touching = std::move(touching);
+    state_.pair_share.resize(list_.pair_count());  // +0 until pass 1 writes the touching ones
+    ++state_.rebuilds;
+  }
+  if (meshes) {
+    state_.mesh_candidates = std::move(cand);
+    state_.mesh_springs = std::move(mesh_springs);
+    state_.mesh_touching = std::move(mesh_touching);
+    state_.mesh_build_time = time;
+    mesh_records_.resize(state_.mesh_candidates.size());
+    index_candidates_by_triangle();
+  }
 }
 
 // A sphere moves at most skin/2 between rebuilds (neighbor_list_outdated) and planes do not
@@ -153,7 +204,7 @@ void Solver::find_near_walls(double reach) {
   const std::size_t n = p.size();
   const std::size_t masked = std::min(world_.walls.size(), kMaskedWalls);
   const std::ptrdiff_t n_signed = static_cast<std::ptrdiff_t>(n);
-#pragma omp for schedule(static)
+#pragma omp for schedule(static) nowait
   for (std::ptrdiff_t i = 0; i < n_signed; ++i) {
     std::uint64_t near = 0;
     for (std::size_t w = 0; w < masked; ++w) {
@@ -220,8 +271,7 @@ void Solver::on_particles_added() {
     p.force[i] = p.mass[i] * world_.gravity;
     p.torque[i] = Vec3{};
   }
-  rebuild_neighbors();
-  rebuild_mesh_candidates(state_.time);
+  rebuild_lists(true, true, state_.time);
 }
 
 void Solver::remove_particles(std::span<const std::uint32_t> indices) {
@@ -289,48 +339,7 @@ void Solver::remove_particles(std::span<const std::uint32_t> indices) {
   }
   remove_bodies_of(indices, world_.bodies, p);
   p.remove(indices);
-  rebuild_neighbors();
-  rebuild_mesh_candidates(state_.time);
-}
-
-void Solver::rebuild_mesh_candidates(double time) {
-  if (world_.meshes.empty()) return;
-  const Particles& p = world_.particles;
-  MeshCandidates fresh;
-  state_.mesh_skin = state_.skin;
-  mesh_finder_.prepare(world_.meshes, time, p.radius, state_.mesh_skin);
-  // Carry the state of candidates present in both lists over (a merge per sorted row), in the
-  // build's region: each row as soon as it is placed.
-  ContactSprings springs;
-  std::vector<std::uint8_t> touching;
-  const MeshCandidates& old = state_.mesh_candidates;
-  const bool merge = !old.row_start.empty();
-  const auto allocate = [&](std::size_t size) {
-    springs.assign(size, state_.mesh_springs.keeps_rolling);
-    touching.assign(size, 0);
-  };
-  const auto merge_row = [&](std::size_t i, std::uint32_t begin, std::uint32_t end) {
-    if (!merge) return;
-    std::uint32_t a = old.row_start[i];
-    const std::uint32_t a_end = old.row_start[i + 1];
-    for (std::uint32_t b = begin; b < end; ++b) {
-      while (a < a_end && old.ref[a] < fresh.ref[b]) ++a;
-      if (a < a_end && old.ref[a] == fresh.ref[b]) {
-        springs.set(b, state_.mesh_springs.get(a));
-        touching[b] = state_.mesh_touching[a];
-      }
-    }
-  };
-#pragma omp parallel num_threads(threads_for(p.size()))
-  mesh_finder_.build_in_region(world_.meshes, p.x, p.radius, state_.mesh_skin, fresh, allocate,
-                               merge_row);
-  state_.mesh_candidates = std::move(fresh);
-  state_.mesh_springs = std::move(springs);
-  state_.mesh_touching = std::move(touching);
-  state_.mesh_x_at_build = p.x;
-  state_.mesh_build_time = time;
-  mesh_records_.resize(state_.mesh_candidates.size());
-  index_candidates_by_triangle();
+  rebuild_lists(true, true, state_.time);
 }
 
 void Solver::index_candidates_by_triangle() {
@@ -497,13 +506,11 @@ void Solver::step_with(const Rolling& rolling, std::span<std::uint64_t> also_sum
       due.insert(due.end(), also_sum.begin(), also_sum.end());
       domain_->comm().sum(due);
       std::copy(due.begin() + 2, due.end(), also_sum.begin());
-      if (due[0] > 0) rebuild_neighbors();
-      if (due[1] > 0) rebuild_mesh_candidates(t_new);
+      rebuild_lists(due[0] > 0, due[1] > 0, t_new);
       spin_axes_ready = due[0] == 0;
     } else {
       const bool list_due = neighbor_list_outdated(list_moved2, list_);
-      if (list_due) rebuild_neighbors();
-      if (mesh_candidates_outdated(t_new, mesh_moved2)) rebuild_mesh_candidates(t_new);
+      rebuild_lists(list_due, mesh_candidates_outdated(t_new, mesh_moved2), t_new);
       spin_axes_ready = !list_due;
     }
     threads = threads_for(p.size());

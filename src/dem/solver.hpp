@@ -117,7 +117,7 @@ class Solver {
   void remove_particles(std::span<const std::uint32_t> indices);
   /// Call after a mesh wall got a new deformation (MeshWall::set_deformation) between steps:
   /// re-lists the candidate triangles for the mesh as it is now (contacts keep their history).
-  void on_walls_deformed() { rebuild_mesh_candidates(state_.time); }
+  void on_walls_deformed() { rebuild_lists(false, true, state_.time); }
 
   double time() const { return state_.time; }
   std::uint64_t step_count() const { return state_.steps; }
@@ -141,11 +141,15 @@ class Solver {
   std::vector<char> owned_records() const;
 
  private:
-  void rebuild_neighbors();
+  /// Rebuilds the neighbour list (when `neighbors`) and the mesh candidates for the meshes
+  /// posed at `time` (when `meshes`), keeping the contact history of what both the old and the
+  /// new lists hold.
+  void rebuild_lists(bool neighbors, bool meshes, double time);
   /// Marks per sphere the plane walls within `reach` (the neighbour list's skin) of its surface
   /// (the others cannot touch it before the next rebuild) and ends its contact state with the
   /// others. After each build of the neighbour list, by every thread of the enclosing parallel
-  /// region (near_walls_ sized before it).
+  /// region (near_walls_ sized before it), as the region's last loop: it has no barrier of its
+  /// own (the region's end is one; two in a row cost a sleep more per thread and rebuild).
   void find_near_walls(double reach);
   /// Plane walls beyond this many are checked for every sphere at every step.
   static constexpr std::size_t kMaskedWalls = 64;
@@ -170,9 +174,6 @@ class Solver {
   /// particles afterwards. When n_new > n_old the map is the identity and the newcomers
   /// (appended) start without contact.
   void renumber_wall_state(const std::vector<std::int64_t>& new_index, std::size_t n_new);
-  /// Lists the mesh triangles near each particle for the meshes posed at `time`, keeping the
-  /// history of candidates present before and after.
-  void rebuild_mesh_candidates(double time);
   /// Whether the mesh candidates must be rebuilt for the meshes posed at `time`, given the
   /// square of the largest sphere displacement since their build.
   bool mesh_candidates_outdated(double time, double largest_moved2) const;
