@@ -8,8 +8,10 @@ LIGGGHTS on 1 rank and on 2 ranks (`mpirun -np 2`). The cases: `settle` (../shar
 SIZE spheres) and `chute` (../shared/bench/chute: a fed stream on a wearing plate, with an
 outflow). Prints a Markdown table of each layout's median throughput of the time loop
 (particle-steps per second), its spread, the speed-up over its own one-core run, the ratio to
-LIGGGHTS on the same core count and, for settle, the peak memory per particle (for MPI the
-largest rank's times the ranks: an upper bound).
+LIGGGHTS on the same core count and, for settle, the peak memory per particle: the sum of the
+processes' peak resident sets (VmHWM, by /usr/bin/time), for MPI each rank's own, measured by
+running /usr/bin/time inside mpirun (mpirun's own memory not counted, as a one-rank run has
+none), over the particle count.
     compare_ranks.py [--case settle] [--size 200k] [--steps 1000] [--repeat 2] [--chutewear BIN]
 Needs: liggghts, mpirun (Debian liggghts, openmpi-bin), /usr/bin/time (Debian time).
 """
@@ -40,7 +42,8 @@ def bench_module(case):
 def run_chutewear(binary, workdir, case_file, ranks, threads):
     out = os.path.join(workdir, "out_%dx%d" % (ranks, threads))
     cmd = [binary, "run", case_file, "--out", out, "--threads", str(threads), "--quiet"]
-    full = ["/usr/bin/time", "-f", "PEAK_RSS_KIB=%M"] + (MPIRUN if ranks > 1 else []) + cmd
+    # Inside mpirun: each rank's own peak (summed below), not the largest one's.
+    full = (MPIRUN if ranks > 1 else []) + ["/usr/bin/time", "-f", "PEAK_RSS_KIB=%M"] + cmd
     p = subprocess.run(full, cwd=workdir, capture_output=True, text=True)
     if p.returncode != 0:
         sys.exit("failed: %s\n%s" % (" ".join(cmd), p.stderr[-2000:]))
@@ -48,8 +51,11 @@ def run_chutewear(binary, workdir, case_file, ranks, threads):
     if s.get("mpi_ranks", 1) != ranks:
         sys.exit("chutewear ran on %s ranks, not %d" % (s.get("mpi_ranks"), ranks))
     shutil.rmtree(out)
-    rss = int(p.stderr.rsplit("PEAK_RSS_KIB=", 1)[1].split()[0])
-    return s["particle_steps_per_second"], rss * ranks
+    rss = [int(line.split("PEAK_RSS_KIB=", 1)[1].split()[0])
+           for line in p.stderr.splitlines() if "PEAK_RSS_KIB=" in line]
+    if len(rss) != ranks:
+        sys.exit("expected %d peak memory figures, got %d" % (ranks, len(rss)))
+    return s["particle_steps_per_second"], sum(rss)
 
 
 def prepare(case, size, steps, work):

@@ -25,12 +25,18 @@ SIZES = {"10k": 10000, "50k": 50000, "200k": 200000}
 
 
 def peak_rss_kib(stderr_text):
-    m = re.search(r"PEAK_RSS_KIB=(\d+)", stderr_text)
-    return int(m.group(1)) if m else 0
+    """The sum of the PEAK_RSS_KIB lines: one process's peak, or under mpirun each rank's."""
+    return sum(int(k) for k in re.findall(r"PEAK_RSS_KIB=(\d+)", stderr_text))
 
 
-def timed(cmd, cwd):
-    full = ["/usr/bin/time", "-f", "PEAK_RSS_KIB=%M"] + cmd
+TIME = ["/usr/bin/time", "-f", "PEAK_RSS_KIB=%M"]
+
+
+def timed(cmd, cwd, mpi=None):
+    """Runs cmd (under `mpi`, an mpirun command line, when given) with each process's peak
+    memory: /usr/bin/time around the program, inside mpirun, so that each rank's own peak is
+    counted and summed (mpirun's is not: one rank runs without it)."""
+    full = (mpi or []) + TIME + cmd
     p = subprocess.run(full, cwd=cwd, capture_output=True, text=True)
     if p.returncode != 0:
         sys.exit("failed: %s\n%s" % (" ".join(cmd), p.stderr[-2000:]))
@@ -48,14 +54,11 @@ def run_chutewear(binary, workdir, n, threads, steps):
 def run_liggghts(workdir, n, ranks, steps):
     cmd = ["liggghts", "-in", "in.settle", "-var", "N", str(n), "-var", "STEPS", str(steps),
            "-log", "log.%d" % ranks, "-screen", "none"]
-    if ranks > 1:
-        cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)] + cmd
-    p, rss = timed(cmd, workdir)
+    mpi = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)]
+    p, rss = timed(cmd, workdir, mpi if ranks > 1 else None)
     log = open(os.path.join(workdir, "log.%d" % ranks)).read()
     loop = float(re.search(r"Loop time of (\S+)", log).group(1))
-    # /usr/bin/time reports the peak of the largest process; mpirun's ranks are children,
-    # so for MPI the figure is per rank: scale by the rank count for the whole job.
-    return n * steps / loop, rss * (ranks if ranks > 1 else 1)
+    return n * steps / loop, rss  # for MPI the sum of the ranks' peaks
 
 
 def main():

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <utility>
 
@@ -38,6 +39,71 @@ int Domain::unit_ranks(std::span<const Vec3> x, std::vector<int>& holders) const
   }
   holders.erase(std::remove(holders.begin(), holders.end(), owner), holders.end());
   return owner;
+}
+
+void Domain::list_ghosts(const Particles& p, const Bodies& b,
+                         const std::function<int(const Unit&, std::vector<int>&)>& ranks_of) {
+  for (auto* lists : {&send, &recv, &send_bodies, &recv_bodies})
+    for (auto& l : *lists) l.clear();
+  std::vector<int> holders;
+  for (std::uint32_t s = 0; s < p.size();) {
+    const Unit u = unit_of(p, b, s);
+    const std::uint32_t body = p.body[s];
+    const int owner = ranks_of(u, holders);
+    const auto add = [&](std::vector<std::vector<std::uint32_t>>& spheres,
+                         std::vector<std::vector<std::uint32_t>>& bodies, int rank) {
+      for (std::uint32_t k = u.first; k < u.first + u.count; ++k)
+        spheres[static_cast<std::size_t>(rank)].push_back(k);
+      if (body != kFreeBody) bodies[static_cast<std::size_t>(rank)].push_back(body);
+    };
+    if (!owned[s])
+      add(recv, recv_bodies, owner);
+    else
+      for (const int g : holders) add(send, send_bodies, g);
+    s = u.first + u.count;
+  }
+}
+
+void Domain::keep_own_part(Particles& p, Bodies& b) {
+  // Per sphere: 1 owned here, 0 a ghost here, −1 dropped.
+  const int me = comm_.rank();
+  std::vector<std::int8_t> here(p.size());
+  std::vector<int> holders;
+  std::size_t kept = 0;
+  for (std::uint32_t s = 0; s < p.size();) {
+    const Unit u = unit_of(p, b, s);
+    s = u.first + u.count;
+    const int owner = unit_ranks(std::span(p.x).subspan(u.first, u.count), holders);
+    const bool held = owner == me || std::find(holders.begin(), holders.end(), me) != holders.end();
+    std::fill_n(here.begin() + u.first, u.count, held ? owner == me : -1);
+    if (held) kept += u.count;
+  }
+  // Laid out anew rather than erased in place, so that the dropped spheres' memory goes.
+  Particles mine;
+  mine.next_id = p.next_id;
+  mine.reserve(kept);
+  Bodies my_bodies;
+  my_bodies.next_id = b.next_id;
+  kept = 0;
+  for (std::uint32_t i = 0; i < p.size(); ++i) {
+    if (here[i] < 0) continue;
+    const std::uint32_t body = p.body[i];
+    if (body != kFreeBody && b.first[body] == i)
+      append_body(my_bodies, body_state(b, body), static_cast<std::uint32_t>(mine.size()));
+    append_sphere(mine, sphere_state(p, b, i, key[i]),
+                  body == kFreeBody ? kFreeBody : static_cast<std::uint32_t>(my_bodies.size() - 1));
+    key[kept] = key[i];
+    owned[kept++] = static_cast<std::uint8_t>(here[i]);
+  }
+  key.resize(kept);
+  key.shrink_to_fit();
+  owned.resize(kept);
+  owned.shrink_to_fit();
+  p = std::move(mine);
+  b = std::move(my_bodies);
+  list_ghosts(p, b, [&](const Unit& u, std::vector<int>& ranks) {
+    return unit_ranks(std::span(p.x).subspan(u.first, u.count), ranks);
+  });
 }
 
 namespace {
@@ -130,6 +196,9 @@ void Domain::gather_particles(const Particles& local, const Bodies& local_bodies
                               Bodies& global_bodies) {
   // Each owned sphere, a clump's first sub-sphere followed by its clump.
   std::vector<char> mine;
+  mine.reserve(static_cast<std::size_t>(std::count(owned.begin(), owned.end(), 1)) *
+                   sizeof(SphereState) +
+               local_bodies.size() * sizeof(BodyState));
   for (std::size_t i = 0; i < local.size(); ++i) {
     if (!owned[i]) continue;
     const SphereState s = sphere_state(local, local_bodies, i, key[i]);
@@ -138,23 +207,31 @@ void Domain::gather_particles(const Particles& local, const Bodies& local_bodies
   }
   const std::vector<char> all = comm_.gather(mine);
   if (comm_.rank() != 0) return;
-  std::vector<std::pair<SphereState, BodyState>> spheres;
-  spheres.reserve(all.size() / sizeof(SphereState));
-  for (ByteReader in(all); !in.done();) {
-    auto& [s, b] = spheres.emplace_back();
-    s = in.get<SphereState>();
-    if (s.sub == 0) b = in.get<BodyState>();
+  // Each sphere's key and where its record starts, sorted by key: 16 B a sphere besides the
+  // bytes (not a copy of every record).
+  std::vector<std::pair<std::uint64_t, std::size_t>> order;
+  order.reserve(all.size() / sizeof(SphereState));
+  for (std::size_t at = 0; at < all.size();) {
+    SphereState s;
+    std::memcpy(&s, all.data() + at, sizeof s);
+    order.emplace_back(s.key, at);
+    at += sizeof s + (s.sub == 0 ? sizeof(BodyState) : 0);
   }
-  std::sort(spheres.begin(), spheres.end(),
-            [](const auto& a, const auto& b) { return a.first.key < b.first.key; });
+  std::sort(order.begin(), order.end());
   const std::uint64_t next_id = global.next_id, next_body_id = global_bodies.next_id;
   global = Particles{};
   global.next_id = next_id;
-  global.reserve(spheres.size());
+  global.reserve(order.size());
   global_bodies = Bodies{};
   global_bodies.next_id = next_body_id;
-  for (const auto& [s, b] : spheres) {
-    if (s.sub == 0) append_body(global_bodies, b, static_cast<std::uint32_t>(global.size()));
+  for (const auto& [key, at] : order) {
+    SphereState s;
+    std::memcpy(&s, all.data() + at, sizeof s);
+    if (s.sub == 0) {
+      BodyState b;
+      std::memcpy(&b, all.data() + at + sizeof s, sizeof b);
+      append_body(global_bodies, b, static_cast<std::uint32_t>(global.size()));
+    }
     append_sphere(
         global, s,
         s.sub == kFreeBody ? kFreeBody : static_cast<std::uint32_t>(global_bodies.size() - 1));

@@ -52,8 +52,9 @@ class Domain {
   /// partner is local (unit_ranks). `sort_every` is the serial run's
   /// SolverSettings::sort_every (the decomposed solver sorts by the global Morton order at the
   /// same rebuilds), `particles` the global sphere count (fixed). Rank 0 starts owning every
-  /// sphere, keys 0, 1, … in storage order; the first rebuild hands them out. The count follows
-  /// the factories and outflows (on_appended, on_removed).
+  /// sphere, keys 0, 1, … in storage order (a fresh run then keeps its own part on every
+  /// rank: keep_own_part); the first rebuild hands them out. The count follows the factories
+  /// and outflows (on_appended, on_removed).
   Domain(RankComm& comm, DomainGrid grid, double halo, std::uint32_t sort_every,
          std::size_t local_particles, std::uint64_t particles);
 
@@ -78,6 +79,18 @@ class Domain {
   /// whole by every rank within the halo of one of its sub-spheres (or whose box holds one), so
   /// that every holder places its sub-spheres from its pose.
   int unit_ranks(std::span<const Vec3> x, std::vector<int>& holders) const;
+  /// The ghost lists (send, recv and their clumps' lists) anew, from each local unit's owner
+  /// and ghost holders as `ranks_of` gives them (unit_ranks of the positions of the neighbour
+  /// build, the same on the owner's and the holder's side); a clump's with its first
+  /// sub-sphere.
+  void list_ghosts(const Particles& p, const Bodies& b,
+                   const std::function<int(const Unit&, std::vector<int>&)>& ranks_of);
+  /// A fresh run's start on every rank: `p` and `b` are the whole case (keys 0, 1, … in storage
+  /// order, as the constructor gave them); keeps the units this rank's box holds, owned or as
+  /// a ghost (unit_ranks), drops the others and lists the ghosts. So no rank holds the whole
+  /// case's solver state and the first rebuild moves only the spheres the load balance moves
+  /// (docs/mpi.md, "Memory").
+  void keep_own_part(Particles& p, Bodies& b);
 
   /// Sends every ghost its owner's state of the end of the step (x, v, ω, force, torque; a
   /// clump's pose, momenta, force and torque), so that the next step's kick and drift give the

@@ -139,6 +139,9 @@ class Solver {
   /// owns with its key, all its contact state (the records of the redistribution) and the
   /// position it had at the last neighbour build; resume_rank reads them back.
   std::vector<char> owned_records() const;
+  /// Appends to `out` the records of the owned spheres among local spheres [first, last), as
+  /// owned_records() has them (a checkpoint written block by block).
+  void owned_records(std::size_t first, std::size_t last, std::vector<char>& out) const;
 
  private:
   /// Rebuilds the neighbour list (when `neighbors`) and the mesh candidates for the meshes

@@ -309,32 +309,6 @@ void lay_out(std::vector<Slot>& slots, const Kept& kept, const Received& in, boo
   s.mesh_candidates = std::move(c);
 }
 
-// The ghost lists of the per-step exchange, from each unit's owner and ghost holders
-// (`ranks_of`, Domain::unit_ranks of the positions of the neighbour build, the same on the
-// owner's and the holder's side); a clump's with its first sub-sphere.
-void list_ghosts(Domain& dom, const Particles& p, const Bodies& b,
-                 const std::function<int(const Unit&, std::vector<int>&)>& ranks_of) {
-  for (auto* lists : {&dom.send, &dom.recv, &dom.send_bodies, &dom.recv_bodies})
-    for (auto& l : *lists) l.clear();
-  std::vector<int> holders;
-  for (std::uint32_t s = 0; s < p.size();) {
-    const Unit u = unit_of(p, b, s);
-    const std::uint32_t body = p.body[s];
-    const int owner = ranks_of(u, holders);
-    const auto add = [&](std::vector<std::vector<std::uint32_t>>& spheres,
-                         std::vector<std::vector<std::uint32_t>>& bodies, int rank) {
-      for (std::uint32_t k = u.first; k < u.first + u.count; ++k)
-        spheres[static_cast<std::size_t>(rank)].push_back(k);
-      if (body != kFreeBody) bodies[static_cast<std::size_t>(rank)].push_back(body);
-    };
-    if (!dom.owned[s])
-      add(dom.recv, dom.recv_bodies, owner);
-    else
-      for (const int g : holders) add(dom.send, dom.send_bodies, g);
-    s = u.first + u.count;
-  }
-}
-
 }  // namespace
 
 void Solver::put_record(std::vector<char>& out, std::size_t i,
@@ -497,7 +471,7 @@ void Solver::redistribute() {
     index_candidates_by_triangle();
   }
   // The kept units' ranks were worked out above, from the same positions.
-  list_ghosts(dom, world_.particles, world_.bodies, [&](const Unit& u, std::vector<int>& holders) {
+  dom.list_ghosts(world_.particles, world_.bodies, [&](const Unit& u, std::vector<int>& holders) {
     const Slot& t = slots[u.first];
     if (!t.kept)
       return dom.unit_ranks(std::span(world_.particles.x).subspan(u.first, u.count), holders);
@@ -510,12 +484,16 @@ void Solver::redistribute() {
 
 std::vector<char> Solver::owned_records() const {
   std::vector<char> out;
-  for (std::size_t i = 0; i < world_.particles.size(); ++i)
+  owned_records(0, world_.particles.size(), out);
+  return out;
+}
+
+void Solver::owned_records(std::size_t first, std::size_t last, std::vector<char>& out) const {
+  for (std::size_t i = first; i < last; ++i)
     if (domain_->owned[i]) {
       put(out, list_.x_at_build[i]);
       put_record(out, i, domain_->key);
     }
-  return out;
 }
 
 RankResume resume_rank(World& world, Domain& domain, const SolverState& shared,
@@ -559,7 +537,7 @@ RankResume resume_rank(World& world, Domain& domain, const SolverState& shared,
   lay_out(slots, Kept{}, in, !world.meshes.empty(), domain, world.particles, world.bodies, s, list);
   out.neighbor_positions.reserve(slots.size());
   for (const Slot& t : slots) out.neighbor_positions.push_back(in.neighbor_x[t.from]);
-  list_ghosts(domain, world.particles, world.bodies, [&](const Unit& u, std::vector<int>& holders) {
+  domain.list_ghosts(world.particles, world.bodies, [&](const Unit& u, std::vector<int>& holders) {
     return domain.unit_ranks(std::span(out.neighbor_positions).subspan(u.first, u.count), holders);
   });
   return out;

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <type_traits>
+#include <utility>
 
 #include "core/error.hpp"
 #include "io/vtk_writer.hpp"
@@ -76,6 +77,8 @@ class Writer {
     (*this)(static_cast<std::uint64_t>(meshes.size()));
     for (const TriangleFields& f : meshes) triangle_fields(*this, f, kVersion);
   }
+  /// Bytes as they are (a vector's elements, after its size written apart).
+  void raw(std::span<const char> bytes) { put(bytes.data(), bytes.size()); }
   /// Appends the hash of everything written so far (not itself hashed).
   void finish() {
     const std::uint64_t h = hash_.value();
@@ -303,7 +306,16 @@ void write_checkpoint_manifest(const std::string& path, const CheckpointManifest
 }
 
 void write_rank_checkpoint(const std::string& path, const RankCheckpoint& r) {
-  write_file_atomically(path, [&r](std::ostream& out) {
+  bool given = false;
+  write_rank_checkpoint(path, r, {r.records.size(), [&](std::span<const char>& block) {
+                                    block = r.records;
+                                    return !std::exchange(given, true);
+                                  }});
+}
+
+void write_rank_checkpoint(const std::string& path, const RankCheckpoint& r,
+                           const RecordBlocks& blocks) {
+  write_file_atomically(path, [&](std::ostream& out) {
     Writer w(out);
     w(kRankMagic);
     w(kVersion);
@@ -312,7 +324,16 @@ void write_rank_checkpoint(const std::string& path, const RankCheckpoint& r) {
     w(r.rank);
     w(r.sequence);
     w(r.particles);
-    w(r.records);
+    // As w(records) writes a vector: its size, then its bytes.
+    w(blocks.bytes);
+    std::uint64_t written = 0;
+    for (std::span<const char> block; blocks.next(block);) {
+      w.raw(block);
+      written += block.size();
+    }
+    if (written != blocks.bytes)
+      throw RunError(path + ": the records made " + std::to_string(written) + " bytes, not " +
+                     std::to_string(blocks.bytes));
     w.finish();
   });
 }

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -127,6 +129,17 @@ Checkpoint read_checkpoint(const std::string& path);
 /// Writes a manifest or a rank's file atomically (a killed write leaves the previous file).
 void write_checkpoint_manifest(const std::string& path, const CheckpointManifest& m);
 void write_rank_checkpoint(const std::string& path, const RankCheckpoint& r);
+/// A rank's records made block by block, so that they are never all in memory at once:
+/// `bytes` in all; each call of `next` points its argument at the next block (valid until the
+/// next call) and returns false once there is none left.
+struct RecordBlocks {
+  std::uint64_t bytes = 0;
+  std::function<bool(std::span<const char>&)> next;
+};
+/// The file write_rank_checkpoint writes, byte for byte, its records (not r.records) made by
+/// `blocks`.
+void write_rank_checkpoint(const std::string& path, const RankCheckpoint& r,
+                           const RecordBlocks& blocks);
 
 /// The bytes of a file (a manifest that rank 0 reads and sends to the others). Throws
 /// InputError naming it when it cannot be read ("no checkpoint to resume from").

@@ -339,12 +339,8 @@ nlohmann::json run_in_folder(Case& c, const RunOptions& options, Diagnostics& di
 // says in summary.json why it stopped; when even that cannot be written, the RunError says so.
 void record_failure(const Case& c, const std::string& dir, const std::string& error) {
   remove_temporaries(dir);
-  const nlohmann::json summary = {
-      {"status", "failed"},
-      {"case_file", c.file},
-      {"error", error},
-      {"resumable", std::filesystem::exists(checkpoint_path(dir))},
-  };
+  const nlohmann::json summary =
+      failure_summary(c, error, std::filesystem::exists(checkpoint_path(dir)));
   try {
     write_file_atomically(dir + "/summary.json", summary.dump(2) + "\n");
   } catch (const std::exception& e) {
@@ -354,6 +350,10 @@ void record_failure(const Case& c, const std::string& dir, const std::string& er
 }
 
 }  // namespace
+
+nlohmann::json failure_summary(const Case& c, const std::string& error, bool resumable) {
+  return {{"status", "failed"}, {"case_file", c.file}, {"error", error}, {"resumable", resumable}};
+}
 
 nlohmann::json run_case(Case& c, const RunOptions& options, Diagnostics& diag) {
   omp_set_num_threads(options.threads);

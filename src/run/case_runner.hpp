@@ -56,6 +56,9 @@ void check_resumable(const std::string& path, std::uint64_t fingerprint, double 
 /// mesh wall at the start.
 void warn_of_start_overlaps(const Case& c, Diagnostics& diag);
 
+/// The summary.json of a run that failed with `error`: its status, case file, error and
+/// whether a checkpoint is there to resume from.
+nlohmann::json failure_summary(const Case& c, const std::string& error, bool resumable);
 /// Runs the case to its end time (or until stopped) and returns the summary it wrote.
 nlohmann::json run_case(Case& c, const RunOptions& options, Diagnostics& diag);
 

@@ -70,10 +70,10 @@ void refuse_if_any(RankComm& comm, const std::string& error) {
   throw InputError(comm.rank() == 0 ? first : "the checkpoint was refused (see rank 0)");
 }
 
-}  // namespace
-
-DecomposedSnapshot take_decomposed_snapshot(RankComm& comm, const Case& c, Solver& solver,
-                                            const DecomposedRunState& run) {
+// The snapshot of the run now, with this rank's records or, for a checkpoint that writes them
+// block by block, without.
+DecomposedSnapshot snapshot_of(RankComm& comm, const Case& c, Solver& solver,
+                               const DecomposedRunState& run, bool with_records) {
   solver.count_owned_contacts();
   Domain& domain = run.domain;
   DecomposedSnapshot out;
@@ -83,7 +83,7 @@ DecomposedSnapshot take_decomposed_snapshot(RankComm& comm, const Case& c, Solve
       static_cast<std::uint32_t>(comm.rank()),
       0,
       static_cast<std::uint64_t>(std::count(domain.owned.begin(), domain.owned.end(), 1)),
-      solver.owned_records()};
+      with_records ? solver.owned_records() : std::vector<char>{}};
   Particles ids;
   ids.next_id = run.local.next_id;
   Bodies body_ids;
@@ -107,10 +107,15 @@ DecomposedSnapshot take_decomposed_snapshot(RankComm& comm, const Case& c, Solve
   return out;
 }
 
-void write_decomposed_snapshot(RankComm& comm, const std::string& dir, DecomposedSnapshot& snapshot,
-                               std::uint64_t sequence) {
+// write_decomposed_snapshot, this rank's records from `blocks` when given.
+void write_set(RankComm& comm, const std::string& dir, DecomposedSnapshot& snapshot,
+               std::uint64_t sequence, const RecordBlocks* blocks) {
   snapshot.mine.sequence = snapshot.manifest.sequence = sequence;
-  write_rank_checkpoint(rank_checkpoint_path(dir, sequence, comm.rank()), snapshot.mine);
+  const std::string path = rank_checkpoint_path(dir, sequence, comm.rank());
+  if (blocks)
+    write_rank_checkpoint(path, snapshot.mine, *blocks);
+  else
+    write_rank_checkpoint(path, snapshot.mine);
   // Every rank's file is complete once all of them reach this reduction.
   comm.any(false);
   if (comm.rank() == 0) {
@@ -123,11 +128,43 @@ void write_decomposed_snapshot(RankComm& comm, const std::string& dir, Decompose
   comm.any(false);
 }
 
+}  // namespace
+
+DecomposedSnapshot take_decomposed_snapshot(RankComm& comm, const Case& c, Solver& solver,
+                                            const DecomposedRunState& run) {
+  return snapshot_of(comm, c, solver, run, true);
+}
+
+void write_decomposed_snapshot(RankComm& comm, const std::string& dir, DecomposedSnapshot& snapshot,
+                               std::uint64_t sequence) {
+  write_set(comm, dir, snapshot, sequence, nullptr);
+}
+
 void write_decomposed_checkpoint(RankComm& comm, const std::string& dir, const Case& c,
                                  Solver& solver, const DecomposedRunState& run,
                                  std::uint64_t sequence) {
-  DecomposedSnapshot now = take_decomposed_snapshot(comm, c, solver, run);
-  write_decomposed_snapshot(comm, dir, now, sequence);
+  DecomposedSnapshot now = snapshot_of(comm, c, solver, run, false);
+  // The records made twice, block by block (once to count their bytes, which the file puts
+  // first): a rank never holds them all, about 1 kB a sphere (docs/mpi.md, "Memory").
+  constexpr std::size_t kBlock = 4096;
+  const std::size_t n = run.local.size();
+  std::vector<char> block;
+  RecordBlocks blocks;
+  for (std::size_t first = 0; first < n; first += kBlock) {
+    block.clear();
+    solver.owned_records(first, std::min(n, first + kBlock), block);
+    blocks.bytes += block.size();
+  }
+  std::size_t next = 0;
+  blocks.next = [&](std::span<const char>& out) {
+    if (next >= n) return false;
+    block.clear();
+    solver.owned_records(next, std::min(n, next + kBlock), block);
+    next += kBlock;
+    out = block;
+    return true;
+  };
+  write_set(comm, dir, now, sequence, &blocks);
 }
 
 DecomposedResume snapshot_as_resume(RankComm& comm, const DecomposedSnapshot& snapshot) {

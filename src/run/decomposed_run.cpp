@@ -8,10 +8,12 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <optional>
 #include <sstream>
 
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "dem/domain.hpp"
 #include "dem/insertion_region.hpp"
@@ -19,6 +21,7 @@
 #include "dem/solver.hpp"
 #include "io/output_folder.hpp"
 #include "io/run_outputs.hpp"
+#include "run/case_runner.hpp"
 #include "run/chute_answer.hpp"
 #include "run/chute_coupling.hpp"
 #include "run/decomposed_checkpoint.hpp"
@@ -95,6 +98,27 @@ std::optional<std::size_t> spheres_to_hold(const Case& c) {
   return n;
 }
 
+// After a failure on this rank (a full disk, a failed FEM solve), before it ends every rank:
+// says in summary.json why the run stopped, as a serial run does (failure_summary), with the
+// rank that failed. Several ranks may fail at once: each writes a file of its own and renames
+// it over summary.json (atomic), so that the one renamed last stands whole. The other ranks'
+// writes in progress leave temporaries, which the next run in the folder removes.
+void record_failure(const Case& c, const std::string& dir, const std::string& error, int rank) {
+  remove_temporaries(dir);
+  nlohmann::json summary = failure_summary(c, error, std::filesystem::exists(manifest_path(dir)));
+  summary["mpi_rank"] = rank;
+  const std::string mine = dir + "/summary.json.rank" + std::to_string(rank);
+  try {
+    write_file_atomically(mine, summary.dump(2) + "\n");
+    std::filesystem::rename(mine, dir + "/summary.json");
+  } catch (const std::exception& e) {
+    std::error_code ec;
+    std::filesystem::remove(mine, ec);
+    remove_temporaries(dir);
+    throw RunError(error + " (and summary.json could not record it: " + e.what() + ")");
+  }
+}
+
 }  // namespace
 
 void check_decomposable(const Case& c, int ranks, const int dims[3]) {
@@ -122,53 +146,28 @@ void check_decomposable(const Case& c, int ranks, const int dims[3]) {
     }
 }
 
-nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& diag,
-                              RankComm& comm) {
-  omp_set_num_threads(options.threads);
-  // Each rebuild builds, sends and parses every owned sphere's record (tens of MB per rank at
-  // 10⁵ spheres). glibc serves blocks that large by mmap and unmaps them when freed, so every
-  // rebuild faulted all those pages in anew: keeping them in the heap made a 2-rank rebuild of
-  // the 200k settle ~4× faster (docs/performance.md, "The idle machine after this round").
-  mallopt(M_MMAP_THRESHOLD, 1 << 30);
-  mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
-  int dims[3];
-  comm.grid_shape(dims);
-  check_decomposable(c, comm.size(), dims);
-  const TimeStepChoice ts = choose_time_step(c, diag);
+namespace {
+
+// The run once rank 0 holds the output folder (run_decomposed).
+nlohmann::json run_in_folder(Case& c, const RunOptions& options, Diagnostics& diag, RankComm& comm,
+                             const TimeStepChoice& ts, std::optional<ChuteCoupling>& coupling,
+                             PhaseClock& phases, const int dims[3]) {
   const double dt = ts.dt;
-  // The chute FEM on every rank (docs/mpi.md, "The coupled chute"): built and checked before
-  // anything is written, as in a serial run; every rank refuses a bad chute alike.
-  std::optional<ChuteCoupling> coupling;
-  PhaseClock phases;  // rank 0's is the summary's (docs/mpi.md)
-  if (c.chute) coupling.emplace(c, dt, options.out_dir);
-  phases.charge(phases.fem_setup);
   const bool coupled = c.chute && c.chute->mode != CouplingMode::none;
-  c.world.wear.options.window_steps = std::max<std::uint64_t>(
-      1, static_cast<std::uint64_t>(std::llround(c.wear.averaging_window / dt)));
   const std::uint64_t total_steps =
       std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(c.end_time / dt)));
   const bool root = comm.rank() == 0;
-  // Rank 0 alone holds the folder; when it cannot, every rank stops.
-  std::optional<OutputFolderLock> lock;
-  std::string lock_error;
-  if (root) try {
-      lock.emplace(options.out_dir);
-    } catch (const std::exception& e) {
-      lock_error = e.what();
-    }
-  if (comm.any(!lock_error.empty()))
-    throw InputError(root ? lock_error : std::string("the output folder was refused on rank 0"));
-
   // Rank 0 alone reads the manifest: every rank resumes the set it names.
   std::optional<DecomposedResume> resumed;
   if (options.resume) resumed = load_decomposed_checkpoint(comm, options.out_dir, c, dt);
   if (root) remove_temporaries(options.out_dir);  // of writes a killed run left
   if (root && !resumed) warn_of_start_overlaps(c, diag);
 
-  // Every rank read the whole case: the grid comes from it alike. A fresh run's rank 0 starts
-  // owning every sphere and hands them out at the solver's first rebuild; a resumed run's
-  // ranks take theirs from the checkpoint, on the cuts it was written with when the rank count
-  // is the same (on another grid any cuts give the same results: its first rebuild moves them).
+  // Every rank read the whole case: the grid comes from it alike. A fresh run's ranks each keep
+  // their box's part of it (owned and ghosts) and the solver's first rebuild moves the spheres
+  // the load balance moves; a resumed run's ranks take theirs from the checkpoint, on the cuts
+  // it was written with when the rank count is the same (on another grid any cuts give the same
+  // results: its first rebuild moves them).
   const std::uint64_t particles = c.world.particles.size();
   const bool same_ranks =
       resumed && resumed->manifest.ranks == static_cast<std::uint32_t>(comm.size());
@@ -176,19 +175,35 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
   // stay valid (C++20 [basic.life]/8).
   std::optional<Domain> domain_storage;
   domain_storage.emplace(comm, same_ranks ? resumed->manifest.grid : grid_of(c, dims), halo_of(c),
-                         SolverSettings{}.sort_every, root && !resumed ? particles : 0,
+                         SolverSettings{}.sort_every, resumed ? 0 : particles,
                          resumed ? resumed->manifest.particles : particles);
   Domain& domain = *domain_storage;
+  if (!resumed) domain.keep_own_part(c.world.particles, c.world.bodies);
   World gathered;  // on rank 0: every sphere in the serial order, for the outputs
   std::optional<RunOutputs> out;
+  // Rank 0's gathered world: the case's but its spheres, which come at each output (gather) and
+  // go after it (release), so that they are not held through the rebuilds between outputs.
+  const auto release = [&] {
+    Particles none;
+    none.next_id = gathered.particles.next_id;
+    gathered.particles = std::move(none);
+    Bodies no_bodies;
+    no_bodies.next_id = gathered.bodies.next_id;
+    gathered.bodies = std::move(no_bodies);
+  };
   if (root) {
+    Particles mine = std::move(c.world.particles);
+    Bodies my_bodies = std::move(c.world.bodies);
     gathered = c.world;
+    c.world.particles = std::move(mine);
+    c.world.bodies = std::move(my_bodies);
+    release();
     if (resumed)
       out.emplace(options.out_dir, c, resumed->manifest.shared);
     else
       out.emplace(options.out_dir, c);
   }
-  if (!root || resumed) {
+  if (resumed) {
     const std::uint64_t next_id = c.world.particles.next_id;  // factories number on alike
     const std::uint64_t next_body_id = c.world.bodies.next_id;
     c.world.particles = Particles{};
@@ -318,6 +333,7 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
       out->write_frame(solver, w);
       out->write_timeseries_row(solver, w, sources.state());
     }
+    release();
     trace();
     if (coupled) coupling->begin_interval(solver);
   }
@@ -379,6 +395,7 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
       if (root) out->write_frame(solver, w);
       ++frames_written;
     }
+    if (!gathered.particles.x.empty()) release();
     phases.charge(phases.output);
     const auto now = Clock::now();
     if (coupled && coupling->pass_ends(solver, total_steps)) {
@@ -467,6 +484,52 @@ nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& d
       {"manifest", "checkpoint_mpi.bin"}, {"sequence", sequence}, {"rank_files", comm.size()}};
   out->write_summary(summary);
   return summary;
+}
+
+}  // namespace
+
+nlohmann::json run_decomposed(Case& c, const RunOptions& options, Diagnostics& diag,
+                              RankComm& comm) {
+  omp_set_num_threads(options.threads);
+  // Each rebuild builds, sends and parses every owned sphere's record (tens of MB per rank at
+  // 10⁵ spheres). glibc serves blocks that large by mmap and unmaps them when freed, so every
+  // rebuild faulted all those pages in anew: keeping them in the heap made a 2-rank rebuild of
+  // the 200k settle ~4× faster (docs/performance.md, "The idle machine after this round").
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
+  int dims[3];
+  comm.grid_shape(dims);
+  check_decomposable(c, comm.size(), dims);
+  const TimeStepChoice ts = choose_time_step(c, diag);
+  const double dt = ts.dt;
+  // The chute FEM on every rank (docs/mpi.md, "The coupled chute"): built and checked before
+  // anything is written, as in a serial run; every rank refuses a bad chute alike.
+  std::optional<ChuteCoupling> coupling;
+  PhaseClock phases;  // rank 0's is the summary's (docs/mpi.md)
+  if (c.chute) coupling.emplace(c, dt, options.out_dir);
+  phases.charge(phases.fem_setup);
+  c.world.wear.options.window_steps = std::max<std::uint64_t>(
+      1, static_cast<std::uint64_t>(std::llround(c.wear.averaging_window / dt)));
+  const bool root = comm.rank() == 0;
+  // Rank 0 alone holds the folder; when it cannot, every rank stops.
+  std::optional<OutputFolderLock> lock;
+  std::string lock_error;
+  if (root) try {
+      lock.emplace(options.out_dir);
+    } catch (const std::exception& e) {
+      lock_error = e.what();
+    }
+  if (comm.any(!lock_error.empty()))
+    throw InputError(root ? lock_error : std::string("the output folder was refused on rank 0"));
+
+  try {
+    return run_in_folder(c, options, diag, comm, ts, coupling, phases, dims);
+  } catch (const InputError&) {
+    throw;  // a checkpoint that does not fit the case: the folder stays as it was
+  } catch (const std::exception& e) {
+    record_failure(c, options.out_dir, e.what(), comm.rank());
+    throw;
+  }
 }
 
 }  // namespace chutewear

@@ -641,5 +641,35 @@ class BadResumes(unittest.TestCase):
                         case=case)
 
 
+
+class AFailedRankSaysWhy(unittest.TestCase):
+    """A run that fails (here a checkpoint file that cannot be written: a folder stands where
+    its temporary goes) writes summary.json with its status and error, as a serial run does,
+    and the rank that failed; the failed rank ends every rank (no hang)."""
+
+    def failed(self, ranks, blocked):
+        d = tempfile.mkdtemp()
+        self.addCleanup(shutil.rmtree, d)
+        out = os.path.join(d, "out")
+        os.makedirs(os.path.join(out, blocked, "keep"))
+        args = ("run", POUR, "--out", out, "--threads", "1", "--quiet")
+        r = mpirun(ranks, *args, timeout=120) if ranks > 1 else run(*args, timeout=120)
+        self.assertNotEqual(r.returncode, 0, r.stdout + r.stderr)
+        with open(os.path.join(out, "summary.json")) as f:
+            summary = json.load(f)
+        self.assertEqual(summary["status"], "failed")
+        self.assertIn(blocked, summary["error"])
+        self.assertIn(summary["error"], r.stderr)
+        return summary
+
+    def test_like_the_serial_run_with_the_rank(self):
+        serial = self.failed(1, "checkpoint.bin.tmp")
+        # The first checkpoint (sequence 1) of rank 1.
+        decomposed = self.failed(2, "checkpoint_mpi.1.1.bin.tmp")
+        self.assertEqual(decomposed.pop("mpi_rank"), 1)
+        self.assertEqual(sorted(decomposed), sorted(serial))
+        self.assertEqual(decomposed["resumable"], False)
+
+
 if __name__ == "__main__":
     unittest.main()
