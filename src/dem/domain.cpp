@@ -194,23 +194,30 @@ void append_sphere(Particles& p, const SphereState& s, std::uint32_t body) {
 
 void Domain::gather_particles(const Particles& local, const Bodies& local_bodies, Particles& global,
                               Bodies& global_bodies) {
-  // Each owned sphere, a clump's first sub-sphere followed by its clump.
+  // Each owned sphere, a clump's first sub-sphere followed by its clump; rank 0's own spheres
+  // are read from its arrays, not copied into the gathered bytes.
+  const bool root = comm_.rank() == 0;
   std::vector<char> mine;
-  mine.reserve(static_cast<std::size_t>(std::count(owned.begin(), owned.end(), 1)) *
-                   sizeof(SphereState) +
-               local_bodies.size() * sizeof(BodyState));
-  for (std::size_t i = 0; i < local.size(); ++i) {
-    if (!owned[i]) continue;
-    const SphereState s = sphere_state(local, local_bodies, i, key[i]);
-    put(mine, s);
-    if (s.sub == 0) put(mine, body_state(local_bodies, local.body[i]));
+  if (!root) {
+    mine.reserve(static_cast<std::size_t>(std::count(owned.begin(), owned.end(), 1)) *
+                     sizeof(SphereState) +
+                 local_bodies.size() * sizeof(BodyState));
+    for (std::size_t i = 0; i < local.size(); ++i) {
+      if (!owned[i]) continue;
+      const SphereState s = sphere_state(local, local_bodies, i, key[i]);
+      put(mine, s);
+      if (s.sub == 0) put(mine, body_state(local_bodies, local.body[i]));
+    }
   }
   const std::vector<char> all = comm_.gather(mine);
-  if (comm_.rank() != 0) return;
-  // Each sphere's key and where its record starts, sorted by key: 16 B a sphere besides the
-  // bytes (not a copy of every record).
+  if (!root) return;
+  // Each sphere's key and where it is — the offset of its record in the bytes, or with kLocal
+  // its index in rank 0's arrays — sorted by key: 16 B a sphere, no copy of a record.
+  constexpr std::size_t kLocal = std::size_t{1} << 63;
   std::vector<std::pair<std::uint64_t, std::size_t>> order;
-  order.reserve(all.size() / sizeof(SphereState));
+  order.reserve(all.size() / sizeof(SphereState) + local.size());
+  for (std::size_t i = 0; i < local.size(); ++i)
+    if (owned[i]) order.emplace_back(key[i], kLocal | i);
   for (std::size_t at = 0; at < all.size();) {
     SphereState s;
     std::memcpy(&s, all.data() + at, sizeof s);
@@ -224,14 +231,18 @@ void Domain::gather_particles(const Particles& local, const Bodies& local_bodies
   global.reserve(order.size());
   global_bodies = Bodies{};
   global_bodies.next_id = next_body_id;
-  for (const auto& [key, at] : order) {
+  for (const auto& [k, at] : order) {
     SphereState s;
-    std::memcpy(&s, all.data() + at, sizeof s);
-    if (s.sub == 0) {
-      BodyState b;
-      std::memcpy(&b, all.data() + at + sizeof s, sizeof b);
-      append_body(global_bodies, b, static_cast<std::uint32_t>(global.size()));
+    BodyState b{};
+    if (at & kLocal) {
+      const std::size_t i = at & ~kLocal;
+      s = sphere_state(local, local_bodies, i, k);
+      if (s.sub == 0) b = body_state(local_bodies, local.body[i]);
+    } else {
+      std::memcpy(&s, all.data() + at, sizeof s);
+      if (s.sub == 0) std::memcpy(&b, all.data() + at + sizeof s, sizeof b);
     }
+    if (s.sub == 0) append_body(global_bodies, b, static_cast<std::uint32_t>(global.size()));
     append_sphere(
         global, s,
         s.sub == kFreeBody ? kFreeBody : static_cast<std::uint32_t>(global_bodies.size() - 1));
