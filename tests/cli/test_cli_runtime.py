@@ -270,10 +270,11 @@ class OutputFolder(unittest.TestCase):
 
 class LongRuns(unittest.TestCase):
     def test_ctrl_c_during_a_long_first_insertion(self):
-        """Item 12: a factory placing 200 000 spheres, each attempt tested against the 20 000
-        triangles of a plate, takes minutes in its first insertion event; Ctrl-C used to wait
-        for it. Now the run stops within the 30 s allowed here (in practice at once) and can be
-        resumed from the checkpoint written before the loop."""
+        """Item 12: a factory placing 200 000 spheres in a region the 20 000 triangles of a
+        plate cut through (so each attempt is tested against all of them: an insertion tests
+        only the triangles its region can reach) takes minutes in its first insertion event;
+        Ctrl-C used to wait for it. Now the run stops within the 30 s allowed here (in practice
+        at once) and can be resumed from the checkpoint written before the loop."""
         text = """name: slow-insertion
 materials:
   - {name: glass, density: 2500, shear_modulus: 1.0e6, poisson_ratio: 0.25}
@@ -282,7 +283,7 @@ interactions:
 time_step: {rayleigh_fraction: 0.1}
 end_time: 0.001
 factories:
-  - {name: feed, region: {box: {min: [0, 0, 0.1], max: [1, 1, 1.1]}}, material: glass,
+  - {name: feed, region: {box: {min: [0, 0, -0.5], max: [1, 1, 0.5]}}, material: glass,
      radius: 0.002, count: 200000, seed: 1}
 walls:
   - {kind: plate, name: floor, material: glass, length: 1, width: 1, triangle_size: 0.01}
