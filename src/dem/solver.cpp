@@ -607,61 +607,83 @@ void Solver::own_contacts(const Rolling& rolling, double dt, std::size_t begin, 
   const ContactOptions opt = world_.contact;
   const std::size_t n_particles = p.size();
   std::uint64_t touching = 0, wall_touching = 0, mesh_touching = 0;
+  constexpr std::uint32_t kChunk = 32;  // list entries tested before their contacts are evaluated
   for (std::size_t i = begin; i < end; ++i) {
     const Vec3 xi = p.x[i];
     const double ri = p.radius[i];
     const double mi = p.mass[i];
     Vec3 f{}, t{};
-    for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
-      const std::uint32_t j = list_.partner[k];
-      const Vec3 d = xi - p.x[j];
-      const double dist2 = norm2(d);
-      const double rj = p.radius[j];
-      const double r_sum = ri + rj;
-      if (dist2 >= r_sum * r_sum) {
-        if (state_.pair_touching[k]) {
+    // The row in chunks: first the touching test of each entry without a branch (in a bed
+    // about half the candidates touch, a test no predictor learns), keeping the touching
+    // entries in row order; then the contact law over those. A pair that stopped touching is
+    // cleared only in a chunk that holds one.
+    for (std::uint32_t k0 = list_.row_start[i]; k0 < list_.row_start[i + 1]; k0 += kChunk) {
+      const std::uint32_t k1 = std::min<std::uint32_t>(k0 + kChunk, list_.row_start[i + 1]);
+      std::uint32_t touching_k[kChunk];
+      std::uint32_t n_touching = 0;
+      bool ended = false;
+      for (std::uint32_t k = k0; k < k1; ++k) {
+        const std::uint32_t j = list_.partner[k];
+        const double r_sum = ri + p.radius[j];
+        const bool touches = norm2(xi - p.x[j]) < r_sum * r_sum;
+        touching_k[n_touching] = k;
+        n_touching += touches;
+        ended |= state_.pair_touching[k] > touches;
+      }
+      if (ended) {
+        for (std::uint32_t k = k0; k < k1; ++k) {
+          const std::uint32_t j = list_.partner[k];
+          const double r_sum = ri + p.radius[j];
+          if (norm2(xi - p.x[j]) < r_sum * r_sum || !state_.pair_touching[k]) continue;
           state_.pair_touching[k] = 0;
           state_.pair_springs.set(k, ContactHistory{});
           state_.pair_share[list_.share_slot[k]] = PartnerShare{};
         }
-        continue;
       }
-      state_.pair_touching[k] = 1;
-      ++touching;
-      const double dist = std::sqrt(dist2);
-      ContactFrame c;
-      c.n = d * (1.0 / dist);
-      c.overlap = r_sum - dist;
-      // R* = ri rj / (ri + rj) and m* = mi mj / (mi + mj) (PHYSICS.md A1) from one division:
-      // the divider, not the multipliers, bounds this kernel.
-      const double mj = p.mass[j];
-      const double m_sum = mi + mj;
-      const double inv_sums = 1.0 / (r_sum * m_sum);
-      c.r_eff = (ri * rj) * m_sum * inv_sums;
-      c.m_eff = (mi * mj) * r_sum * inv_sums;
-      // Contact point in the middle of the overlap (PHYSICS.md A4: cri = ri − δ/2).
-      c.lever_i = ri - 0.5 * c.overlap;
-      c.lever_j = rj - 0.5 * c.overlap;
-      c.omega_i = p.omega[i];
-      c.omega_j = p.omega[j];
-      if constexpr (Rolling::needs_spin_axis) {
-        c.spin_axis_i = spin_axis_[i];
-        c.spin_axis_j = spin_axis_[j];
+      touching += n_touching;
+      for (std::uint32_t m = 0; m < n_touching; ++m) {
+        const std::uint32_t k = touching_k[m];
+        const std::uint32_t j = list_.partner[k];
+        const Vec3 d = xi - p.x[j];
+        const double dist2 = norm2(d);
+        const double rj = p.radius[j];
+        const double r_sum = ri + rj;
+        state_.pair_touching[k] = 1;
+        const double dist = std::sqrt(dist2);
+        ContactFrame c;
+        c.n = d * (1.0 / dist);
+        c.overlap = r_sum - dist;
+        // R* = ri rj / (ri + rj) and m* = mi mj / (mi + mj) (PHYSICS.md A1) from one
+        // division: the divider, not the multipliers, bounds this kernel.
+        const double mj = p.mass[j];
+        const double m_sum = mi + mj;
+        const double inv_sums = 1.0 / (r_sum * m_sum);
+        c.r_eff = (ri * rj) * m_sum * inv_sums;
+        c.m_eff = (mi * mj) * r_sum * inv_sums;
+        // Contact point in the middle of the overlap (PHYSICS.md A4: cri = ri − δ/2).
+        c.lever_i = ri - 0.5 * c.overlap;
+        c.lever_j = rj - 0.5 * c.overlap;
+        c.omega_i = p.omega[i];
+        c.omega_j = p.omega[j];
+        if constexpr (Rolling::needs_spin_axis) {
+          c.spin_axis_i = spin_axis_[i];
+          c.spin_axis_j = spin_axis_[j];
+        }
+        c.v_rel = (p.v[i] + cross(c.omega_i, -c.lever_i * c.n)) -
+                  (p.v[j] + cross(c.omega_j, c.lever_j * c.n));
+        if constexpr (Rolling::needs_inertia) {
+          // Ai et al. (2011): Ir = 1.4 (mi Ri² · mj Rj²) / (mi Ri² + mj Rj²) (PHYSICS.md A5).
+          const double ai = p.mass[i] * ri * ri, aj = p.mass[j] * rj * rj;
+          c.rolling_inertia = 1.4 * ai * aj / (ai + aj);
+        }
+        Vec3 no_rolling;
+        ContactHistoryRef h = state_.pair_springs.at(k, no_rolling);
+        const ContactResult r =
+            evaluate_contact(c, mt.pair(p.material[i], p.material[j]), opt, rolling, dt, h);
+        f += r.force;
+        t += r.torque_i;
+        state_.pair_share[list_.share_slot[k]] = PartnerShare{r.force, r.torque_j};
       }
-      c.v_rel = (p.v[i] + cross(c.omega_i, -c.lever_i * c.n)) -
-                (p.v[j] + cross(c.omega_j, c.lever_j * c.n));
-      if constexpr (Rolling::needs_inertia) {
-        // Ai et al. (2011): Ir = 1.4 (mi Ri² · mj Rj²) / (mi Ri² + mj Rj²) (PHYSICS.md A5).
-        const double ai = p.mass[i] * ri * ri, aj = p.mass[j] * rj * rj;
-        c.rolling_inertia = 1.4 * ai * aj / (ai + aj);
-      }
-      Vec3 no_rolling;
-      ContactHistoryRef h = state_.pair_springs.at(k, no_rolling);
-      const ContactResult r =
-          evaluate_contact(c, mt.pair(p.material[i], p.material[j]), opt, rolling, dt, h);
-      f += r.force;
-      t += r.torque_i;
-      state_.pair_share[list_.share_slot[k]] = PartnerShare{r.force, r.torque_j};
     }
     // Only the planes that were within the skin at the last rebuild (find_near_walls).
     const auto plane_contact = [&](std::size_t w) {
