@@ -160,14 +160,15 @@ inline constexpr double kSqrtFiveSixths = 0.91287092917527685576;  // √(5/6)
 /// at the limit the spring is reset to −Ft/St (PHYSICS.md A4). ξt is rotated into the current
 /// tangent plane keeping its length (LAMMPS' choice; plain projection would silently shrink it as
 /// the contact rolls).
+/// `sqrt_rd` is √(R* δn), which a caller evaluating many contacts may compute for several at
+/// once; the overload below computes it.
 template <class Rolling, class History>
-[[gnu::always_inline]] inline ContactResult evaluate_contact(const ContactFrame& c,
+[[gnu::always_inline]] inline ContactResult evaluate_contact(const ContactFrame& c, double sqrt_rd,
                                                              const PairCoefficients& p,
                                                              const ContactOptions& opt,
                                                              const Rolling& rolling, double dt,
                                                              History& h) {
   ContactResult r;
-  const double sqrt_rd = std::sqrt(c.r_eff * c.overlap);
   const double kn_secant = (4.0 / 3.0) * p.e_eff * sqrt_rd;
   const double fn_elastic = kn_secant * c.overlap;
   const double sn = 2.0 * p.e_eff * sqrt_rd;
@@ -217,6 +218,16 @@ template <class Rolling, class History>
   r.torque_j = -c.lever_j * n_x_ft;
   rolling.apply(c, p, fn_elastic, fn_compressive, kn_secant, dt, h, r);
   return r;
+}
+
+/// The same contact, √(R* δn) from the frame.
+template <class Rolling, class History>
+[[gnu::always_inline]] inline ContactResult evaluate_contact(const ContactFrame& c,
+                                                             const PairCoefficients& p,
+                                                             const ContactOptions& opt,
+                                                             const Rolling& rolling, double dt,
+                                                             History& h) {
+  return evaluate_contact(c, std::sqrt(c.r_eff * c.overlap), p, opt, rolling, dt, h);
 }
 
 }  // namespace chutewear

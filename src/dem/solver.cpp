@@ -620,13 +620,19 @@ void Solver::own_contacts(const Rolling& rolling, double dt, std::size_t begin, 
     for (std::uint32_t k0 = list_.row_start[i]; k0 < list_.row_start[i + 1]; k0 += kChunk) {
       const std::uint32_t k1 = std::min<std::uint32_t>(k0 + kChunk, list_.row_start[i + 1]);
       std::uint32_t touching_k[kChunk];
+      double dist2_of[kChunk], rj_of[kChunk], mj_of[kChunk];
       std::uint32_t n_touching = 0;
       bool ended = false;
       for (std::uint32_t k = k0; k < k1; ++k) {
         const std::uint32_t j = list_.partner[k];
-        const double r_sum = ri + p.radius[j];
-        const bool touches = norm2(xi - p.x[j]) < r_sum * r_sum;
+        const double rj = p.radius[j];
+        const double r_sum = ri + rj;
+        const double dist2 = norm2(xi - p.x[j]);
+        const bool touches = dist2 < r_sum * r_sum;
         touching_k[n_touching] = k;
+        dist2_of[n_touching] = dist2;
+        rj_of[n_touching] = rj;
+        mj_of[n_touching] = p.mass[j];
         n_touching += touches;
         ended |= state_.pair_touching[k] > touches;
       }
@@ -641,25 +647,34 @@ void Solver::own_contacts(const Rolling& rolling, double dt, std::size_t begin, 
         }
       }
       touching += n_touching;
+      // The square roots and divisions of the touching pairs' geometry, in one loop that the
+      // compiler vectorises (each result correctly rounded, as in scalar code): in the contact
+      // law they are a chain of long latencies per pair.
+      double inv_dist[kChunk], overlap[kChunk], r_eff[kChunk], m_eff[kChunk], sqrt_rd[kChunk];
+      for (std::uint32_t m = 0; m < n_touching; ++m) {
+        const double dist = std::sqrt(dist2_of[m]);
+        const double rj = rj_of[m], mj = mj_of[m];
+        const double r_sum = ri + rj;
+        inv_dist[m] = 1.0 / dist;
+        overlap[m] = r_sum - dist;
+        // R* = ri rj / (ri + rj) and m* = mi mj / (mi + mj) (PHYSICS.md A1) from one division.
+        const double m_sum = mi + mj;
+        const double inv_sums = 1.0 / (r_sum * m_sum);
+        r_eff[m] = (ri * rj) * m_sum * inv_sums;
+        m_eff[m] = (mi * mj) * r_sum * inv_sums;
+        sqrt_rd[m] = std::sqrt(r_eff[m] * overlap[m]);  // √(R* δn) (PHYSICS.md A2)
+      }
       for (std::uint32_t m = 0; m < n_touching; ++m) {
         const std::uint32_t k = touching_k[m];
         const std::uint32_t j = list_.partner[k];
         const Vec3 d = xi - p.x[j];
-        const double dist2 = norm2(d);
-        const double rj = p.radius[j];
-        const double r_sum = ri + rj;
+        const double rj = rj_of[m];
         state_.pair_touching[k] = 1;
-        const double dist = std::sqrt(dist2);
         ContactFrame c;
-        c.n = d * (1.0 / dist);
-        c.overlap = r_sum - dist;
-        // R* = ri rj / (ri + rj) and m* = mi mj / (mi + mj) (PHYSICS.md A1) from one
-        // division: the divider, not the multipliers, bounds this kernel.
-        const double mj = p.mass[j];
-        const double m_sum = mi + mj;
-        const double inv_sums = 1.0 / (r_sum * m_sum);
-        c.r_eff = (ri * rj) * m_sum * inv_sums;
-        c.m_eff = (mi * mj) * r_sum * inv_sums;
+        c.n = d * inv_dist[m];
+        c.overlap = overlap[m];
+        c.r_eff = r_eff[m];
+        c.m_eff = m_eff[m];
         // Contact point in the middle of the overlap (PHYSICS.md A4: cri = ri − δ/2).
         c.lever_i = ri - 0.5 * c.overlap;
         c.lever_j = rj - 0.5 * c.overlap;
@@ -678,8 +693,8 @@ void Solver::own_contacts(const Rolling& rolling, double dt, std::size_t begin, 
         }
         Vec3 no_rolling;
         ContactHistoryRef h = state_.pair_springs.at(k, no_rolling);
-        const ContactResult r =
-            evaluate_contact(c, mt.pair(p.material[i], p.material[j]), opt, rolling, dt, h);
+        const ContactResult r = evaluate_contact(
+            c, sqrt_rd[m], mt.pair(p.material[i], p.material[j]), opt, rolling, dt, h);
         f += r.force;
         t += r.torque_i;
         state_.pair_share[list_.share_slot[k]] = PartnerShare{r.force, r.torque_j};
