@@ -72,10 +72,12 @@ void add_clump(Bodies& bodies, Particles& particles, const ClumpTemplate& tmpl,
 void place_sub_spheres(const Bodies& bodies, std::size_t b, const ClumpTemplate& tmpl,
                        Particles& particles) {
   const Vec3 x = bodies.x[b], v = bodies.v[b], w = bodies.omega[b];
-  const Quaternion q = bodies.q[b];
+  // The orientation's matrix once, then a product per sub-sphere (fewer operations than a
+  // quaternion rotation each).
+  const Mat3 rotation = to_matrix(bodies.q[b]);
   for (std::uint32_t k = 0; k < bodies.count[b]; ++k) {
     const std::size_t i = bodies.first[b] + k;
-    const Vec3 r = rotate(q, tmpl.spheres[k].centre);
+    const Vec3 r = rotation * tmpl.spheres[k].centre;
     particles.x[i] = x + r;
     particles.v[i] = v + cross(w, r);
     particles.omega[i] = w;

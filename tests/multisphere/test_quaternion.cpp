@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <random>
 
@@ -74,25 +76,44 @@ double ulps_apart(double a, double b) {
   return std::abs(a - b) / (std::nextafter(std::abs(b), INFINITY) - std::abs(b));
 }
 
-// The small-angle series agree with the library to within one unit in the last place, over
-// angles from 1e-12 rad to the series' bound 0.1 rad of either sign; above it they are the
-// library's.
-TEST(SinCos, WithinOneUlpOfTheLibraryAndItAboveTheSeriesBound) {
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> exponent(-12.0, -1.0), uniform(-0.1, 0.1);
-  double worst_sin = 0.0, worst_cos = 0.0;
+// The worst distance, in units in the last place, of sin_cos from the library over angles of
+// either sign drawn uniformly from [lo, hi) and log-uniformly from [max(lo, 1e-12), hi).
+SinCos worst_ulps(double lo, double hi, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> exponent(std::log10(std::max(lo, 1e-12)), std::log10(hi)),
+      uniform(lo, hi);
+  SinCos worst{0.0, 0.0};
   for (int n = 0; n < 200000; ++n) {
     double a = n % 2 == 0 ? uniform(rng) : std::pow(10.0, exponent(rng));
-    if (n % 4 == 1) a = -a;
+    if (a >= hi) continue;
+    if (n % 4 < 2) a = -a;
     if (a == 0.0) continue;
     const SinCos sc = sin_cos(a);
-    worst_sin = std::max(worst_sin, ulps_apart(sc.sin, std::sin(a)));
-    worst_cos = std::max(worst_cos, ulps_apart(sc.cos, std::cos(a)));
+    worst.sin = std::max(worst.sin, ulps_apart(sc.sin, std::sin(a)));
+    worst.cos = std::max(worst.cos, ulps_apart(sc.cos, std::cos(a)));
   }
-  EXPECT_LE(worst_sin, 1.0);
-  EXPECT_LE(worst_cos, 1.0);
+  return worst;
+}
+
+// Each of the two small-angle series agrees with the library to within one unit in the last
+// place: the short one below 0.008 rad, the long one from there to its bound 0.1 rad, either
+// sign; at and above 0.1 rad the result is the library's.
+TEST(SinCos, ShortSeriesBelow0008WithinOneUlpOfTheLibrary) {
+  const SinCos worst = worst_ulps(0.0, 0.008, 11);
+  EXPECT_LE(worst.sin, 1.0);
+  EXPECT_LE(worst.cos, 1.0);
   EXPECT_EQ(sin_cos(0.0).sin, 0.0);
   EXPECT_EQ(sin_cos(0.0).cos, 1.0);
+}
+
+TEST(SinCos, LongSeriesFrom0008To01WithinOneUlpOfTheLibraryAndItAbove) {
+  const SinCos worst = worst_ulps(0.008, 0.1, 12);
+  EXPECT_LE(worst.sin, 1.0);
+  EXPECT_LE(worst.cos, 1.0);
+  for (const double a : {0.008, -0.008, std::nextafter(0.1, 0.0), -std::nextafter(0.1, 0.0)}) {
+    EXPECT_LE(ulps_apart(sin_cos(a).sin, std::sin(a)), 1.0);
+    EXPECT_LE(ulps_apart(sin_cos(a).cos, std::cos(a)), 1.0);
+  }
   for (const double a : {0.1, -0.1, 0.5, 3.0, -100.0}) {
     EXPECT_EQ(sin_cos(a).sin, std::sin(a));
     EXPECT_EQ(sin_cos(a).cos, std::cos(a));
