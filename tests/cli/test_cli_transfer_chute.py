@@ -176,8 +176,11 @@ class TransferChute(unittest.TestCase):
         self.assertLess(vx[int(0.95 * len(vx))], 1.03 * v)   # none faster than the belt
         self.assertGreater(vx[len(vx) // 2], 0.9 * v)         # most at its speed
         # Released horizontally: 0.1 m/s is g times 10 ms of spread in when a lump leaves the
-        # pulley's arc; the rest were struck by a neighbour in the stream.
-        self.assertGreater(sum(abs(e) < 0.1 for e in vz_err) / len(vz_err), 0.85)
+        # pulley's arc; the rest were struck by a neighbour in the stream. How many were struck
+        # is chaotic: the share is 0.82-0.93 over feed seeds and last-bit changes (mean 0.87,
+        # sigma 0.037 over 9 runs, docs/validation.md), so the bound is the mean − 4.5 sigma,
+        # the golden file's treatment; a release that is not horizontal gives a share near 0.
+        self.assertGreater(sum(abs(e) < 0.1 for e in vz_err) / len(vz_err), 0.70)
         # From the belt surface: a lump's centre rides 1–5 mm above it (half a lump).
         self.assertTrue(0.0 < release[len(release) // 2] < 0.01, release[len(release) // 2])
 
