@@ -42,20 +42,15 @@ def bench_module(case):
 def run_chutewear(binary, workdir, case_file, ranks, threads):
     out = os.path.join(workdir, "out_%dx%d" % (ranks, threads))
     cmd = [binary, "run", case_file, "--out", out, "--threads", str(threads), "--quiet"]
-    # Inside mpirun: each rank's own peak (summed below), not the largest one's.
-    full = (MPIRUN if ranks > 1 else []) + ["/usr/bin/time", "-f", "PEAK_RSS_KIB=%M"] + cmd
-    p = subprocess.run(full, cwd=workdir, capture_output=True, text=True)
-    if p.returncode != 0:
-        sys.exit("failed: %s\n%s" % (" ".join(cmd), p.stderr[-2000:]))
+    # Inside mpirun: each rank's own peak (summed), not the largest one's.
+    p, rss, processes = bench_module("settle").timed(cmd, workdir, MPIRUN if ranks > 1 else None)
     s = json.load(open(os.path.join(out, "summary.json")))
     if s.get("mpi_ranks", 1) != ranks:
         sys.exit("chutewear ran on %s ranks, not %d" % (s.get("mpi_ranks"), ranks))
     shutil.rmtree(out)
-    rss = [int(line.split("PEAK_RSS_KIB=", 1)[1].split()[0])
-           for line in p.stderr.splitlines() if "PEAK_RSS_KIB=" in line]
-    if len(rss) != ranks:
-        sys.exit("expected %d peak memory figures, got %d" % (ranks, len(rss)))
-    return s["particle_steps_per_second"], sum(rss)
+    if processes != ranks:
+        sys.exit("expected %d peak memory figures, got %d" % (ranks, processes))
+    return s["particle_steps_per_second"], rss
 
 
 def prepare(case, size, steps, work):

@@ -24,29 +24,35 @@ SHARED = os.path.normpath(os.path.join(ROOT, "..", "shared", "bench", "settle"))
 SIZES = {"10k": 10000, "50k": 50000, "200k": 200000}
 
 
-def peak_rss_kib(stderr_text):
-    """The sum of the PEAK_RSS_KIB lines: one process's peak, or under mpirun each rank's."""
-    return sum(int(k) for k in re.findall(r"PEAK_RSS_KIB=(\d+)", stderr_text))
-
-
-TIME = ["/usr/bin/time", "-f", "PEAK_RSS_KIB=%M"]
+# Each process writes its own peak resident set (/usr/bin/time's %M, KiB) to its own file:
+# under mpirun the ranks share one stderr, where their lines can interleave.
+PEAK_FILE = "peak_rss_kib"
+TIME = ["sh", "-c", 'exec /usr/bin/time -f %M -o "$0.${OMPI_COMM_WORLD_RANK:-0}" "$@"', PEAK_FILE]
 
 
 def timed(cmd, cwd, mpi=None):
-    """Runs cmd (under `mpi`, an mpirun command line, when given) with each process's peak
-    memory: /usr/bin/time around the program, inside mpirun, so that each rank's own peak is
-    counted and summed (mpirun's is not: one rank runs without it)."""
-    full = (mpi or []) + TIME + cmd
-    p = subprocess.run(full, cwd=cwd, capture_output=True, text=True)
+    """Runs cmd (under `mpi`, an mpirun command line, when given) with the sum of its processes'
+    peak memory: /usr/bin/time around the program, inside mpirun, so that each rank's own peak
+    is counted (mpirun's is not: one rank runs without it). Returns (process, KiB, processes)."""
+    for f in os.listdir(cwd):
+        if f.startswith(PEAK_FILE + "."):
+            os.remove(os.path.join(cwd, f))
+    p = subprocess.run((mpi or []) + TIME + cmd, cwd=cwd, capture_output=True, text=True)
     if p.returncode != 0:
         sys.exit("failed: %s\n%s" % (" ".join(cmd), p.stderr[-2000:]))
-    return p, peak_rss_kib(p.stderr)
+    peaks = []
+    for f in sorted(os.listdir(cwd)):
+        if f.startswith(PEAK_FILE + "."):
+            # The last line: /usr/bin/time writes a "Command exited…" line first on failure.
+            peaks.append(int(open(os.path.join(cwd, f)).read().split()[-1]))
+            os.remove(os.path.join(cwd, f))
+    return p, sum(peaks), len(peaks)
 
 
 def run_chutewear(binary, workdir, n, threads, steps):
     out = os.path.join(workdir, "out_%d" % threads)
-    p, rss = timed([binary, "run", "settle_%d.yaml" % n, "--out", out, "--threads",
-                    str(threads), "--quiet"], workdir)
+    p, rss, _ = timed([binary, "run", "settle_%d.yaml" % n, "--out", out, "--threads",
+                       str(threads), "--quiet"], workdir)
     s = json.load(open(os.path.join(out, "summary.json")))
     return s["particle_steps_per_second"], rss
 
@@ -55,7 +61,7 @@ def run_liggghts(workdir, n, ranks, steps):
     cmd = ["liggghts", "-in", "in.settle", "-var", "N", str(n), "-var", "STEPS", str(steps),
            "-log", "log.%d" % ranks, "-screen", "none"]
     mpi = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks)]
-    p, rss = timed(cmd, workdir, mpi if ranks > 1 else None)
+    p, rss, _ = timed(cmd, workdir, mpi if ranks > 1 else None)
     log = open(os.path.join(workdir, "log.%d" % ranks)).read()
     loop = float(re.search(r"Loop time of (\S+)", log).group(1))
     return n * steps / loop, rss  # for MPI the sum of the ranks' peaks
